@@ -13,6 +13,7 @@ endif()
 option(S2SIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(S2SIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(S2SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+option(S2SIM_WITH_TORCH "Build the TorchScript policy plugin (needs libtorch-dev)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -43,6 +44,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# msgpack-cxx is used header-only (MSGPACK_NO_BOOST); its CMake config would pull in Boost.
+find_path(MSGPACK_INCLUDE_DIR msgpack.hpp REQUIRED)
+# Debian's interpreter, which has python3-numpy/-msgpack/-torch (a user's PATH may hold another).
+find_program(S2SIM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 if(S2SIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

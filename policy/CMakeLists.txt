@@ -15,8 +15,17 @@ s2sim_library(policy
     src/plugin_policy.cpp
     src/progress_meter.cpp
     src/scene_result_json.cpp
+    src/remote_protocol.cpp
+    src/frame_socket.cpp
+    src/remote_policy.cpp
+    src/policy_host.cpp
   PUBLIC_DEPS s2sim_scoring s2sim_sensors s2sim_scenarios s2sim_maps
   PRIVATE_DEPS ${CMAKE_DL_LIBS} Threads::Threads TBB::tbb spdlog::spdlog)
 
 add_subdirectory(plugins/example_constant_velocity)
 add_subdirectory(plugins/example_front_camera)
+if(S2SIM_WITH_TORCH)
+  add_subdirectory(plugins/torchscript)
+endif()
+target_include_directories(s2sim_policy SYSTEM PRIVATE ${MSGPACK_INCLUDE_DIR})
+target_compile_definitions(s2sim_policy PRIVATE MSGPACK_NO_BOOST)

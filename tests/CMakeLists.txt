@@ -13,7 +13,8 @@ function(s2sim_test name)
   target_compile_definitions(${name} PRIVATE
     S2SIM_SHARED_DIR="${S2SIM_SHARED_DIR}"
     S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    S2SIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    S2SIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    S2SIM_PYTHON="${S2SIM_PYTHON}")
   s2sim_warnings(${name})
   set(labels ${ARG_LABELS})
   if(NOT labels)
@@ -25,7 +26,7 @@ function(s2sim_test name)
     PROPERTIES LABELS "${labels}" TIMEOUT 900)
 endfunction()
 
-foreach(folder sim maps scenarios scoring sensors policy eval replay app)
+foreach(folder sim maps scenarios scoring sensors policy eval replay app python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

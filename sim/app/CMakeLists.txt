@@ -5,6 +5,7 @@ add_executable(s2sim
   replay_command.cpp
   report_command.cpp
   eval_command.cpp
+  policy_host_command.cpp
   export_case_command.cpp
   score_command.cpp
   map_command.cpp

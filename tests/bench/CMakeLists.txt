@@ -44,3 +44,13 @@ endif()
 add_executable(bench_compare bench_compare.cpp)
 target_link_libraries(bench_compare PRIVATE s2sim_replay s2sim_eval benchmark::benchmark)
 s2sim_warnings(bench_compare)
+
+# The remote-policy protocol on loopback: per-observation overhead with a 1920x1080 camera, and
+# observations/s with batches of 1, 8 and 32 (build/tests/bench/bench_remote).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_remote.cpp)
+  add_executable(bench_remote bench_remote.cpp)
+  target_link_libraries(bench_remote PRIVATE s2sim_policy benchmark::benchmark)
+  target_compile_definitions(bench_remote PRIVATE S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    S2SIM_PYTHON="${S2SIM_PYTHON}")
+  s2sim_warnings(bench_remote)
+endif()

@@ -41,3 +41,25 @@ s2sim_test(test_policy_sensors
   LIBS s2sim_policy s2sim_scenarios)
 add_dependencies(test_policy_sensors example_constant_velocity sensor_probe
   example_constant_velocity_v1)
+
+# The remote-policy protocol: messages and framing (no processes).
+file(GLOB wire_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wire/*_test.cpp)
+if(wire_tests)
+  s2sim_test(test_policy_wire SOURCES ${wire_tests} LIBS s2sim_policy)
+  target_include_directories(test_policy_wire SYSTEM PRIVATE ${MSGPACK_INCLUDE_DIR})
+  target_compile_definitions(test_policy_wire PRIVATE MSGPACK_NO_BOOST)
+endif()
+
+# Remote policies end to end: servers started, killed and hung; isolation; the Python package.
+file(GLOB remote_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/remote/*_test.cpp)
+if(remote_tests)
+  s2sim_test(test_policy_remote SOURCES ../scenarios/lsan_suppressions.cpp ${remote_tests}
+    LIBS s2sim_policy s2sim_scenarios)
+  target_include_directories(test_policy_remote SYSTEM PRIVATE ${MSGPACK_INCLUDE_DIR})
+  target_compile_definitions(test_policy_remote PRIVATE MSGPACK_NO_BOOST)
+  add_dependencies(test_policy_remote s2sim misbehaving example_constant_velocity)
+endif()
+
+if(S2SIM_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/torchscript/CMakeLists.txt)
+  add_subdirectory(torchscript)
+endif()

@@ -2,11 +2,23 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <s2sim/policy/observation.h>
 
 namespace s2sim::policy {
+
+// What a remote policy's server said about itself (docs/protocol.md), for the manifest.
+struct RemotePolicyInfo {
+  std::string address_kind;    // "unix" or "tcp"
+  int protocol = 0;
+  std::string server_command;  // "" when s2sim did not start the server
+  int max_batch = 1;
+  std::string checkpoint_path;
+  std::string checkpoint_sha256;
+  bool isolated = false;       // --isolate: an in-process policy in a child process
+};
 
 struct PolicyInfo {
   std::string name;
@@ -15,6 +27,9 @@ struct PolicyInfo {
   bool thread_safe = false;
   std::string source;              // "builtin" or the plugin's path
   sensors::SensorRequest sensors;  // ABI v2: cameras, LiDAR and targets per history frame
+  // The policy enforces --plan-timeout itself (remote policies): GuardedPolicy adds no watchdog.
+  bool own_deadline = false;
+  std::optional<RemotePolicyInfo> remote;
 };
 
 // Thrown by Policy::plan when the policy reports an error (or throws); the message is the
