@@ -22,7 +22,9 @@ enum class ProgressDisplay { kAuto, kBar, kLines, kNone };
 struct EvaluationOptions {
   std::string store_path;                  // the split's .sqlite scene store
   std::string split_label;                 // the name the user gave (manifest, table)
-  std::string policy;                      // a built-in name or a plugin path
+  // A built-in name, a plugin path, or "remote:unix:PATH" / "remote:tcp:HOST:PORT" (a running
+  // server; with policy_server, where the started server listens; "remote" alone: anywhere).
+  std::string policy;
   std::vector<std::string> policy_config;  // "key=value" entries
   scoring::ScoringMode mode = scoring::ScoringMode::kNavsimV1;
   int jobs = 0;  // threads; 0 = one per core
@@ -38,6 +40,15 @@ struct EvaluationOptions {
   std::string rig = "nuplan";
   bool distortion = false;
   ProgressDisplay progress = ProgressDisplay::kAuto;
+  // Remote policies (docs/protocol.md). policy_server: the command that starts the server, which
+  // s2sim supervises. isolate: run the built-in or plugin in a child `s2sim policy-host` process.
+  std::string policy_server;
+  bool isolate = false;
+  std::string policy_host_program;  // the s2sim binary for --isolate; "" = /proc/self/exe
+  int policy_restarts = 3;
+  double batch_wait_ms = 2.0;
+  double server_start_timeout_s = 120.0;
+  bool allow_non_loopback = false;
 };
 
 // The outcome for one scene.
