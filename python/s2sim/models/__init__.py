@@ -1,0 +1,8 @@
+"""Driving models s2sim ships: NAVSIM's baselines, as s2sim agents.
+
+``s2sim.models.ego_status_mlp``: NAVSIM's Ego-Status MLP (``EgoStatusMLP``, the ``nn.Module``,
+and ``EgoStatusMLPAgent``, the ``AbstractAgent`` that serves it from a checkpoint). Importing
+this package does not import torch; the model modules do.
+"""
+
+__all__ = ["ego_status_mlp"]
