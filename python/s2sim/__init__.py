@@ -36,4 +36,4 @@ __all__ = [
     "Trajectory",
     "TrajectorySampling",
 ]
-__version__ = "0.6.0"
+__version__ = "0.1.0"

@@ -116,6 +116,9 @@ class PolicyServer:
         self._log = log if log is not None else sys.stderr
         self._initialized_instance = False
         self._stopping = threading.Event()
+        self._active: Optional[socket.socket] = None
+        self._running = False
+        self._cleaned = False
         self._requested = parse_address(address)
         if self._requested.kind == "tcp" and not is_loopback(self._requested.host) \
                 and not allow_remote:
@@ -160,10 +163,24 @@ class PolicyServer:
         return listener, real
 
     def close(self) -> None:
-        """Stops accepting; removes the Unix socket file. Safe to call from another thread."""
+        """Stops serving (ending an open connection too) and removes the Unix socket file.
+
+        Safe to call from another thread: ``serve_forever`` notices within 0.2 s.
+        """
         self._stopping.set()
+        active = self._active
+        if active is not None:
+            try:
+                active.shutdown(socket.SHUT_RDWR)  # wakes the blocked recv
+            except OSError:
+                pass
+        if not self._running:
+            self._cleanup()
 
     def _cleanup(self) -> None:
+        if self._cleaned:
+            return
+        self._cleaned = True
         self._listener.close()
         if self._requested.kind == "unix":
             try:
@@ -175,6 +192,7 @@ class PolicyServer:
 
     def serve_forever(self, once: bool = False) -> None:
         """Accepts connections one at a time until ``close`` (or after one, with ``once``)."""
+        self._running = True
         try:
             while not self._stopping.is_set():
                 try:
@@ -189,10 +207,15 @@ class PolicyServer:
                     conn.settimeout(None)
                     if conn.family in (socket.AF_INET, socket.AF_INET6):
                         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                    self._handle(conn)
+                    self._active = conn
+                    try:
+                        self._handle(conn)
+                    finally:
+                        self._active = None
                 if once:
                     break
         finally:
+            self._running = False
             self._cleanup()
 
     def _say(self, text: str) -> None:
@@ -339,11 +362,11 @@ class _Session:
         request_id = message.get("id")
         if isinstance(request_id, int) and not isinstance(request_id, bool):
             observations = message.get("observations")
-            if isinstance(observations, list) and len(observations) > self.max_batch:
-                # Well-formed but too big: that request fails, the connection stays usable.
+            if isinstance(observations, list) and not 1 <= len(observations) <= self.max_batch:
+                # Well-formed but the wrong size: that request fails, the connection stays usable.
                 self.send(protocol.encode_error(
-                    f"plan: {len(observations)} observations exceed max_batch {self.max_batch}",
-                    request_id))
+                    f"plan: {len(observations)} observations, expected 1..{self.max_batch} "
+                    f"(max_batch)", request_id))
                 return
         request = protocol.decode_plan(message, self.max_batch)
         self.requests += 1

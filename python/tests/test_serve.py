@@ -168,8 +168,30 @@ def test_sensor_agent_hello_and_inputs(start_server) -> None:
     # Too many observations: that request fails with its id, the connection stays usable.
     too_many = client.request(plan(2, *[make_input() for _ in range(5)]))
     assert too_many == {"type": "error", "id": 2,
-                        "message": "plan: 5 observations exceed max_batch 4"}
-    assert client.request(plan(3, make_input()))["type"] == "reply"
+                        "message": "plan: 5 observations, expected 1..4 (max_batch)"}
+    empty = client.request({"type": "plan", "id": 3, "observations": []})
+    assert empty["id"] == 3 and empty["message"].startswith("plan: 0 observations")
+    assert client.request(plan(4, make_input()))["type"] == "reply"
+
+
+def test_close_ends_an_idle_connection(start_server) -> None:
+    server = start_server(ConstantVelocityAgent)
+    client = server.client()
+    client.hello()
+    server.stop()  # must not hang on the open connection
+    assert client.closed()
+
+
+def test_unknown_keys_are_ignored(start_server) -> None:
+    server = start_server(ConstantVelocityAgent)
+    client = server.client()
+    hello = protocol.encode_client_hello(protocol.ClientHello(client="newer"))
+    hello["features"] = ["x"]
+    assert client.request(hello)["type"] == "hello"
+    request = plan(1, make_input(3, 4))
+    request["priority"] = 1
+    request["observations"][0]["weather"] = {"rain": 0.5}
+    assert client.request(request)["results"][0]["poses"][0][0] == 2.5
 
 
 def test_agent_raising_fails_the_request_only(start_server) -> None:
