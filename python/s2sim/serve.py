@@ -24,7 +24,7 @@ import traceback
 from dataclasses import dataclass
 from typing import Any, Callable, Optional, TextIO, Union
 
-from s2sim.agent import AbstractAgent, AgentInput, Trajectory
+from s2sim.agent import AbstractAgent, Trajectory
 from s2sim import protocol
 from s2sim.protocol import ProtocolError
 
