@@ -17,7 +17,11 @@ for arg in "$@"; do
   case "$arg" in
     --sanitize)
       build_dir=build-sanitize
-      cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DS2SIM_SANITIZE=ON -DS2SIM_BUILD_BENCHMARKS=OFF)
+      # -O1 -g1: sanitizer reports keep file:line stacks, and the build (most of CI's time on
+      # 2 cores) is about a quarter faster than RelWithDebInfo's -O2 -g
+      # (maps/src/area_union.cpp: 138 s instead of 186 s).
+      cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DS2SIM_SANITIZE=ON -DS2SIM_BUILD_BENCHMARKS=OFF
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
       ;;
     --no-install) install=0 ;;
     -h|--help) sed -n '2,8p' "$0"; exit 0 ;;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -22,6 +23,7 @@
 #include <s2sim/policy/plugin_policy.h>
 #include <s2sim/policy/policy_config.h>
 #include <s2sim/policy/progress_meter.h>
+#include <s2sim/policy/remote_policy.h>
 #include <s2sim/policy/score_table.h>
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/scenarios/split_definition.h>
@@ -91,9 +93,69 @@ struct PolicySetup {
   ordered_json config = ordered_json::object();
 };
 
+// "remote:ADDRESS" -> ADDRESS; "remote" -> ""; anything else -> nullopt.
+std::optional<std::string> remote_address(const std::string& spec) {
+  if (spec == "remote") return std::string();
+  if (spec.rfind("remote:", 0) == 0) return spec.substr(7);
+  return std::nullopt;
+}
+
+std::string self_executable() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("--isolate: cannot find the s2sim executable (/proc/self/exe)");
+  return self.string();
+}
+
+PolicySetup remote_setup(const EvaluationOptions& o, const PolicyConfig& parsed,
+                         const std::optional<std::string>& address) {
+  RemotePolicyOptions r;
+  r.config = parsed.entries();
+  r.plan_timeout_s = o.plan_timeout_s;
+  r.start_timeout_s = o.server_start_timeout_s;
+  r.max_restarts = o.policy_restarts;
+  r.batch_wait_ms = o.batch_wait_ms;
+  r.allow_non_loopback = o.allow_non_loopback;
+  if (o.isolate) {
+    if (address) throw InputError("--isolate: runs an in-process policy, not '" + o.policy + "'");
+    if (!o.policy_server.empty()) throw InputError("--isolate and --policy-server exclude each other");
+    if (o.policy == "human" || o.policy == "pdm_closed") {
+      throw InputError("--isolate: the built-in '" + o.policy +
+                       "' reads the scene's ground truth directly and runs in-process only");
+    }
+    const std::string policy =
+        is_builtin_policy(o.policy) ? o.policy : fs::absolute(o.policy).string();
+    r.server_argv = {o.policy_host_program.empty() ? self_executable() : o.policy_host_program,
+                     "policy-host", "--policy", policy};
+    for (const std::string& entry : o.policy_config) {
+      r.server_argv.push_back("--policy-config");
+      r.server_argv.push_back(entry);
+    }
+    r.server_argv.insert(r.server_argv.end(), {"--address", "{address}", "--once"});
+    r.config.clear();  // the child reads the config from its command line
+  } else {
+    r.address = *address;
+    r.server_command = o.policy_server;
+    if (r.address.empty() && r.server_command.empty()) {
+      throw InputError("--policy remote: give the server's address (remote:unix:PATH or "
+                       "remote:tcp:127.0.0.1:PORT) or a --policy-server command");
+    }
+  }
+  PolicySetup s;
+  s.factory = [r] { return make_remote_policy(r); };
+  for (const auto& [key, value] : parsed.entries()) s.config[key] = value;
+  return s;
+}
+
 PolicySetup policy_setup(const EvaluationOptions& o) {
   PolicySetup s;
   const PolicyConfig parsed = PolicyConfig::parse(o.policy_config, o.policy);
+  const std::optional<std::string> address = remote_address(o.policy);
+  if (!o.policy_server.empty() && !address) {
+    throw InputError("--policy-server: use it with --policy remote (or remote:ADDRESS), not '" +
+                     o.policy + "'");
+  }
+  if (address || o.isolate) return remote_setup(o, parsed, address);
   for (const auto& [key, value] : parsed.entries()) s.config[key] = value;
   if (is_builtin_policy(o.policy)) {
     s.factory = [name = o.policy, entries = o.policy_config] {
@@ -205,6 +267,18 @@ ordered_json manifest_identity(const EvaluationOptions& o, const scenarios::Scen
                  {"abi_version", info.abi_version},
                  {"inputs", info.inputs},
                  {"thread_safe", info.thread_safe}};
+  // Only remote and isolated policies have this part, so other runs keep their manifests. The
+  // address is left out: a resumed run may reach the same server somewhere else.
+  if (info.remote) {
+    const RemotePolicyInfo& r = *info.remote;
+    m["policy"]["remote"] = {{"protocol", r.protocol},
+                             {"address_kind", r.address_kind},
+                             {"server_command", r.server_command},
+                             {"isolated", r.isolated},
+                             {"max_batch", r.max_batch},
+                             {"checkpoint", {{"path", r.checkpoint_path},
+                                             {"sha256", r.checkpoint_sha256}}}};
+  }
   m["trajectory_sampling"] = {{"num_poses", o.sampling.num_poses},
                               {"interval_s", o.sampling.interval_s}};
   m["plan_timeout_s"] = o.plan_timeout_s;

@@ -57,7 +57,10 @@ int GuardedPolicy::abandoned_instances() const {
 Plan GuardedPolicy::plan(const Observation& observation) {
   const Instance instance = current();
   std::mutex* turn = info_.thread_safe ? nullptr : instance.turn.get();
-  if (timeout_s_ <= 0.0) return run_locked(*instance.policy, turn, observation, [] {});
+  // A remote policy keeps its own per-request deadline (and restarts its server on a miss).
+  if (timeout_s_ <= 0.0 || info_.own_deadline) {
+    return run_locked(*instance.policy, turn, observation, [] {});
+  }
 
   auto call = std::make_shared<PlanCall>();
   call->observation = observation;

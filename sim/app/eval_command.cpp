@@ -36,6 +36,12 @@ struct EvalArgs {
   std::string progress = "auto";
   std::string rig = "nuplan";
   bool distortion = false;
+  std::string policy_server;
+  bool isolate = false;
+  int policy_restarts = 3;
+  double batch_wait_ms = 2.0;
+  double server_start_timeout_s = 120.0;
+  bool allow_remote = false;
 };
 
 scoring::ScoringMode parse_mode(const std::string& name, bool allow_scorer_only) {
@@ -84,7 +90,7 @@ std::string default_run_dir(const EvalArgs& a) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
-  std::string policy = a.policy;
+  std::string policy = a.policy.rfind("remote", 0) == 0 ? std::string("remote") : a.policy;
   if (const auto slash = policy.find_last_of('/'); slash != std::string::npos) {
     policy = policy.substr(slash + 1);
   }
@@ -114,6 +120,12 @@ void run_eval(const EvalArgs& a) {
   o.progress = parse_progress(a.progress);
   o.rig = a.rig;
   o.distortion = a.distortion;
+  o.policy_server = a.policy_server;
+  o.isolate = a.isolate;
+  o.policy_restarts = a.policy_restarts;
+  o.batch_wait_ms = a.batch_wait_ms;
+  o.server_start_timeout_s = a.server_start_timeout_s;
+  o.allow_non_loopback = a.allow_remote;
   const policy::EvaluationResult r = policy::run_evaluation(o);
   std::cout << r.table << "run folder: " << o.run_dir << "\n";
   const std::size_t invalid = r.summary["invalid"].get<std::size_t>();
@@ -129,7 +141,9 @@ void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate a policy on a split into a run folder");
   cmd->add_option("--split", a->split, "Split name, .yaml definition or .sqlite store")->required();
   cmd->add_option("--data", a->data_dir, "Directory of the scene stores (default: scenarios/data)");
-  cmd->add_option("--policy", a->policy, "Built-in policy name or the path of a plugin (.so)")
+  cmd->add_option("--policy", a->policy,
+                  "Built-in policy name, the path of a plugin (.so), or remote:unix:PATH / "
+                  "remote:tcp:127.0.0.1:PORT (a policy server; docs/protocol.md)")
       ->required();
   cmd->add_option("--policy-config", a->policy_config, "Policy option key=value (repeatable)");
   cmd->add_option("--scorer", a->scorer, "navsim-v1 (default), navsim-v2, navsim-v2-scorer-only");
@@ -150,6 +164,23 @@ void add_eval_command(CLI::App& app) {
                   "wide_front) or a rig YAML file (default nuplan)");
   cmd->add_flag("--distortion", a->distortion,
                 "Render camera images with the rig's lens distortion (default: undistorted)");
+  cmd->add_option("--policy-server", a->policy_server,
+                  "Command that starts the policy server (with --policy remote[:ADDRESS]); s2sim "
+                  "supervises it and restarts it after a crash or hang");
+  cmd->add_flag("--isolate", a->isolate,
+                "Run the built-in or plugin policy in a child process, so a crash costs only "
+                "the scenes in flight");
+  cmd->add_option("--policy-restarts", a->policy_restarts,
+                  "Restarts (or reconnects) of a failing policy server per run (default 3)")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--batch-wait-ms", a->batch_wait_ms,
+                  "How long a batch for a remote policy may wait to fill (default 2)")
+      ->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--policy-server-start-timeout", a->server_start_timeout_s,
+                  "Seconds a started server may take to listen (default 120)")
+      ->check(CLI::Range(0.1, 86400.0));
+  cmd->add_flag("--allow-remote", a->allow_remote,
+                "Allow a policy server address off the loopback interface (no authentication)");
   cmd->callback([a] { run_eval(*a); });
 
   auto r = std::make_shared<std::tuple<std::string, std::string, std::string, int, std::string>>(
