@@ -321,7 +321,7 @@ class Journal {
   explicit Journal(const std::string& path) : path_(path) {}
 
   // Reads what an interrupted run finished; a truncated last line (the kill) is dropped and the
-  // file rewritten without it.
+  // file rewritten without it. Scenes lost to an unreachable policy are left to plan again.
   std::map<std::string, SceneResult> load() {
     std::map<std::string, SceneResult> done;
     std::ifstream in(path_);
@@ -335,6 +335,10 @@ class Journal {
       if (j.is_discarded()) continue;  // cut off mid-write
       SceneResult r = parse_scene_result(j, path_ + ":" + std::to_string(line_number));
       kept += line + "\n";
+      if (r.lost) {
+        done.erase(r.token);  // planned again; its new line comes later in the journal
+        continue;
+      }
       done[r.token] = std::move(r);
     }
     sim::write_file_atomically(path_, kept);
@@ -445,6 +449,9 @@ struct SceneEvaluation {
         r.simulated = std::move(scored.simulated);
       }
       r.valid = true;
+    } catch (const PolicyUnavailable& e) {
+      r.reason = std::string("policy: ") + e.what();
+      r.lost = true;
     } catch (const PolicyError& e) {
       r.reason = std::string("policy: ") + e.what();
     } catch (const InputError& e) {

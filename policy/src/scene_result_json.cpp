@@ -42,6 +42,7 @@ nlohmann::ordered_json scene_result_json(const SceneResult& r) {
   j["token"] = r.token;
   j["valid"] = r.valid;
   if (!r.reason.empty()) j["reason"] = r.reason;
+  if (r.lost) j["lost"] = true;
   j["interval_s"] = r.interval_s;
   nlohmann::ordered_json poses = nlohmann::ordered_json::array();
   for (const sim::Pose2& p : r.poses) poses.push_back({p.x, p.y, p.heading});
@@ -63,6 +64,10 @@ SceneResult parse_scene_result(const nlohmann::json& j, const std::string& sourc
   if (!valid.is_boolean()) throw InputError(source + ".valid: expected true or false");
   r.valid = valid.get<bool>();
   if (ji::has_field(j, "reason")) r.reason = ji::string_value(j["reason"], source + ".reason");
+  if (ji::has_field(j, "lost")) {
+    if (!j["lost"].is_boolean()) throw InputError(source + ".lost: expected true or false");
+    r.lost = j["lost"].get<bool>();
+  }
   r.interval_s = ji::finite_number(ji::field(j, "interval_s", source), source + ".interval_s");
   r.poses = ji::pose_list(ji::field(j, "poses", source), source + ".poses");
   if (r.valid) {

@@ -61,6 +61,7 @@ struct SceneResult {
   scenarios::DrivingCommand command = scenarios::DrivingCommand::kUnknown;
   bool valid = false;
   std::string reason;             // why the scene is invalid
+  bool lost = false;  // the policy could not be asked (PolicyUnavailable): --resume retries it
   std::vector<sim::Pose2> poses;  // the submitted trajectory (empty if the policy gave none)
   double interval_s = 0.0;
   scoring::SubScores scores;  // the mode's row (v2: after the human filter)

@@ -39,6 +39,14 @@ class PolicyError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by a remote policy when the policy could not be asked at all (its server died, hung or
+// broke the protocol, twice, or restarts are used up). The scene is invalid in this run's files,
+// but the journal marks it lost, so `--resume` plans it again.
+class PolicyUnavailable : public PolicyError {
+ public:
+  using PolicyError::PolicyError;
+};
+
 // A driving policy: built-in or loaded from a plugin. plan() may be called concurrently only if
 // info().thread_safe.
 class Policy {
