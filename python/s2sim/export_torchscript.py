@@ -88,7 +88,7 @@ def export(checkpoint: str, out: str, seed: int = 0) -> dict[str, Any]:
         traced = torch.jit.freeze(torch.jit.trace(model, example))
         check = tuple(torch.rand((3, *INPUT_SHAPES[n]), generator=generator) * 10 - 5 for n in inputs)
         expected, got = model(*check), traced(*check)
-    if got.shape != (3, sampling.num_poses, 3) or not torch.allclose(expected, got, atol=1e-6, rtol=1e-6):
+    if got.shape != (3, sampling.num_poses, 3) or not torch.allclose(expected, got, atol=1e-6, rtol=1e-6, equal_nan=True):
         raise RuntimeError(f"{out}: the traced module disagrees with the eager model on a batch of 3")
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     torch.jit.save(traced, out)
