@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <utility>
@@ -183,7 +184,7 @@ void pack_observation(Packer& pk, const Observation& obs, std::uint32_t inputs) 
     pack_key(pk, "objects");
     pk.pack_array(static_cast<std::uint32_t>(obs.objects.size()));
     for (const ObjectBox& o : obs.objects) {
-      pk.pack_map(10);
+      pk.pack_map(9);
       pack_key(pk, "token");
       pack_str(pk, o.token);
       pack_key(pk, "type");
@@ -374,6 +375,12 @@ const char* type_name(const msgpack::object& o) {
     default:
       return "an ext";
   }
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
@@ -743,7 +750,7 @@ PlanResult read_result(const msgpack::object& o, const std::string& path) {
   if (!interval) fail(ip, "missing");
   plan.interval_s = read_double(*interval, ip);
   if (!std::isfinite(plan.interval_s) || plan.interval_s <= 0.0) {
-    fail(ip, "must be a finite number > 0, got " + std::to_string(plan.interval_s));
+    fail(ip, "must be a finite number > 0, got " + number_text(plan.interval_s));
   }
   if (const msgpack::object* aux_obj = m.find("aux")) {
     const MapView aux(*aux_obj, m.field("aux"));
@@ -1089,7 +1096,7 @@ ServerHello decode_server_hello(std::span<const std::uint8_t> payload) {
   hello.sampling.interval_s = read_double(sampling.get("interval_s"), sampling.field("interval_s"));
   if (!std::isfinite(hello.sampling.interval_s) || hello.sampling.interval_s <= 0.0) {
     fail(sampling.field("interval_s"),
-         "must be a finite number > 0, got " + std::to_string(hello.sampling.interval_s));
+         "must be a finite number > 0, got " + number_text(hello.sampling.interval_s));
   }
   if (const msgpack::object* cp = m.find("checkpoint")) {
     const MapView c(*cp, m.field("checkpoint"));
