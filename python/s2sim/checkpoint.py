@@ -90,6 +90,11 @@ def _model_and_config_paths(path: PathLike) -> tuple[Path, Path]:
     raise CheckpointError(f"{p}: not a checkpoint (expected a folder or a .pt file)")
 
 
+def config_path_of(path: PathLike) -> Path:
+    """The config.json that belongs to a checkpoint folder or ``.pt`` path."""
+    return _model_and_config_paths(path)[1]
+
+
 def load_checkpoint(path: PathLike) -> tuple[dict[str, Any], dict[str, Any], Checkpoint]:
     """Loads a checkpoint folder (or its ``.pt``): ``(state_dict, config, Checkpoint)``."""
     import torch

@@ -192,3 +192,19 @@ def test_init_cli_and_torchscript_export(tmp_path: Path) -> None:
     with torch.no_grad():
         np.testing.assert_allclose(module(features).numpy(), agent.model(features).numpy(), atol=1e-6)
     assert not math.isnan(float(module(features).sum()))
+
+
+def test_navsim_prefixed_weights_load_and_mismatched_configs_are_refused(checkpoint_dir: Path, tmp_path: Path) -> None:
+    state_dict, config, _ = load_checkpoint(checkpoint_dir)
+    # A NAVSIM Lightning state dict names the parameters agent._mlp.N.*.
+    save_checkpoint(tmp_path / "navsim", {f"agent.{k}": v for k, v in state_dict.items()}, config)
+    navsim = EgoStatusMLPAgent(checkpoint=str(tmp_path / "navsim"))
+    ours = EgoStatusMLPAgent(checkpoint=str(checkpoint_dir))
+    np.testing.assert_array_equal(navsim.compute_trajectory(INPUTS[2]).poses, ours.compute_trajectory(INPUTS[2]).poses)
+    small = dict(config, hidden_layer_dim=256)
+    save_checkpoint(tmp_path / "small", state_dict, small)
+    with pytest.raises(CheckpointError, match=r"small/model\.pt: weights do not fit the config"):
+        EgoStatusMLPAgent(checkpoint=str(tmp_path / "small"))
+    save_checkpoint(tmp_path / "other", state_dict, dict(config, model="transfuser"))
+    with pytest.raises(CheckpointError, match=r"other/config\.json: model is 'transfuser'"):
+        EgoStatusMLPAgent(checkpoint=str(tmp_path / "other"))

@@ -35,7 +35,7 @@ from s2sim.agent import (
     Trajectory,
     TrajectorySampling,
 )
-from s2sim.checkpoint import CheckpointError, load_checkpoint, require, save_checkpoint
+from s2sim.checkpoint import CheckpointError, config_path_of, load_checkpoint, require, save_checkpoint
 
 MODEL_NAME = "ego_status_mlp"
 INPUT_DIM = 8
@@ -97,7 +97,7 @@ def ego_status_features(agent_input: AgentInput) -> np.ndarray:
 def model_from_checkpoint(path: str) -> tuple[EgoStatusMLP, TrajectorySampling, Checkpoint]:
     """Builds the model a checkpoint describes and loads its weights (eval mode)."""
     state_dict, config, checkpoint = load_checkpoint(path)
-    config_path = f"{path} (config.json)"
+    config_path = config_path_of(path)
     if config["model"] != MODEL_NAME:
         raise CheckpointError(f"{config_path}: model is '{config['model']}', expected '{MODEL_NAME}'")
     input_dim = require(config, "input_dim", config_path, int)
