@@ -63,3 +63,9 @@ endif()
 if(S2SIM_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/torchscript/CMakeLists.txt)
   add_subdirectory(torchscript)
 endif()
+
+# A plugin that crashes its process on one scene: what --isolate protects a run from.
+s2sim_test_plugin(crashing_policy SOURCES remote/crashing_plugin.c)
+if(TARGET test_policy_remote)
+  add_dependencies(test_policy_remote crashing_policy)
+endif()
