@@ -17,6 +17,8 @@ void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+// `policy-host`: a built-in or plugin policy served over the remote-policy protocol.
+void add_policy_host_command(CLI::App& app);
 // `scenes export-case`, registered on the `scenes` subcommand.
 void add_export_case_command(CLI::App& scenes);
 
