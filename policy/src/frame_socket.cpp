@@ -16,6 +16,7 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
+#include <sys/mman.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/uio.h>
@@ -342,6 +343,18 @@ void FrameSocket::send_frame(std::span<const std::uint8_t> payload, double timeo
 
 namespace {
 
+// Reserves n bytes; a large buffer is backed by transparent huge pages where the kernel offers
+// them only on request (THP "madvise"): far fewer page faults for a camera frame.
+void reserve_huge(std::vector<std::uint8_t>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (n < 2 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + n) & ~(kHuge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 enum class ReadStatus { kDone, kClosed, kTimeout };
 
 // Reads exactly `size` bytes into `out`; `got` counts what arrived.
@@ -390,7 +403,9 @@ std::vector<std::uint8_t> FrameSocket::receive_frame(std::size_t max_bytes, doub
     throw ConnectionError("received a frame of " + std::to_string(n) + " bytes, more than the " +
                           std::to_string(max_bytes) + " bytes allowed");
   }
-  std::vector<std::uint8_t> payload(n);
+  std::vector<std::uint8_t> payload;
+  reserve_huge(payload, n);
+  payload.resize(n);
   got = 0;
   switch (read_exactly(fd_, payload.data(), n, got, deadline)) {
     case ReadStatus::kDone:

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <utility>
 
 #include <msgpack.hpp>
+#include <sys/mman.h>
 
 #include <s2sim/policy/plugin_abi.h>
 
@@ -22,14 +24,31 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Encoding
 
+// Reserves `n` elements; a large buffer is backed by transparent huge pages where the kernel
+// offers them only on request (THP "madvise"): a 1920x1080 image then costs 3 page faults, not
+// 1,500, which is most of what a fresh buffer costs.
+template <typename T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes < 2 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 // A msgpack stream writing straight into the vector the encoder returns (no second copy).
 struct ByteStream {
   std::vector<std::uint8_t> bytes;
   void write(const char* data, std::size_t size) {
-    const std::size_t old = bytes.size();
-    if (old + size > bytes.capacity()) bytes.reserve(std::max(2 * bytes.capacity(), old + size));
-    bytes.resize(old + size);
-    std::memcpy(bytes.data() + old, data, size);
+    const auto* p = reinterpret_cast<const std::uint8_t*>(data);
+    // GCC 12 warns about a region of size 0 in the inlined small writes (a false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+    bytes.insert(bytes.end(), p, p + size);
+#pragma GCC diagnostic pop
   }
 };
 
@@ -502,6 +521,45 @@ std::span<const std::uint8_t> read_bin(const msgpack::object& o, const std::stri
   return {reinterpret_cast<const std::uint8_t*>(o.via.bin.ptr), o.via.bin.size};
 }
 
+// Reads T values from possibly unaligned little-endian bytes, without zero-filling first.
+template <typename T>
+struct UnalignedIterator {
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = T;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const T*;
+  using reference = T;
+  const std::uint8_t* p = nullptr;
+  T operator*() const {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+  }
+  UnalignedIterator& operator++() {
+    p += sizeof(T);
+    return *this;
+  }
+  UnalignedIterator operator++(int) {
+    UnalignedIterator old = *this;
+    p += sizeof(T);
+    return old;
+  }
+  bool operator==(const UnalignedIterator&) const = default;
+};
+
+template <typename T>
+std::vector<T> copy_as(std::span<const std::uint8_t> bytes) {
+  std::vector<T> out;
+  reserve_huge(out, bytes.size() / sizeof(T));
+  if constexpr (sizeof(T) == 1) {
+    out.insert(out.end(), bytes.begin(), bytes.end());
+  } else {
+    out.insert(out.end(), UnalignedIterator<T>{bytes.data()},
+               UnalignedIterator<T>{bytes.data() + bytes.size()});
+  }
+  return out;
+}
+
 template <typename T>
 std::vector<T> read_bin_vector(const msgpack::object& o, const std::string& path,
                                std::optional<std::size_t> expected_elements) {
@@ -512,9 +570,7 @@ std::vector<T> read_bin_vector(const msgpack::object& o, const std::string& path
     fail(path,
          std::to_string(bytes.size()) + " bytes, not a multiple of " + std::to_string(sizeof(T)));
   }
-  std::vector<T> out(bytes.size() / sizeof(T));
-  if (!bytes.empty()) std::memcpy(out.data(), bytes.data(), bytes.size());
-  return out;
+  return copy_as<T>(bytes);
 }
 
 std::string read_type(const MapView& m) {
@@ -817,7 +873,7 @@ std::vector<std::uint8_t> encode_plan(std::uint64_t id, std::span<const Observat
     if (!obs) throw std::invalid_argument("encode_plan: null observation");
     estimate += estimated_size(*obs);
   }
-  out.bytes.reserve(estimate);
+  reserve_huge(out.bytes, estimate);
   Packer pk(out);
   pk.pack_map(3);
   pack_key(pk, "type");

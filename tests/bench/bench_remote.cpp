@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -139,6 +140,12 @@ class Client {
   std::string error_;
 };
 
+double process_cpu_s() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 // Batches of `n` copies of the scene (one Observation, n pointers).
 void run_round_trips(benchmark::State& state, Client& client) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -148,13 +155,19 @@ void run_round_trips(benchmark::State& state, Client& client) {
   }
   const std::vector<const Observation*> batch(n, &scene().obs);
   const std::vector<std::string> tokens(n, scene().obs.scene_token);
+  const double cpu_start = process_cpu_s();
   for (auto _ : state) {
     if (!client.plan(batch, tokens)) {
       state.SkipWithError(("the server returned no plan: " + client.error()).c_str());
       return;
     }
   }
+  const double cpu = process_cpu_s() - cpu_start;
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+  // CPU of this whole process (client and, for the C++ server, the server thread) per
+  // observation: what the round trip costs on an idle machine.
+  state.counters["cpu_ms_per_observation"] =
+      cpu * 1e3 / static_cast<double>(state.iterations() * n);
   state.counters["ms_per_observation"] =
       benchmark::Counter(static_cast<double>(state.iterations() * n) / 1e3,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
