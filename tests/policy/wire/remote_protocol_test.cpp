@@ -943,5 +943,71 @@ TEST(RemoteProtocol, ClientHelloValidation) {
   EXPECT_EQ(decode_client_hello(v2.bytes()).protocol, 2);  // the server decides what to answer
 }
 
+TEST(RemoteProtocol, UnknownKeysAreIgnored) {
+  // A newer server may send more: extra keys at every level are skipped.
+  const Bytes payload = [] {
+    Writer w;
+    w.map(4).str("type").str("reply").str("id").i(7).str("trace").map(1).str("gpu_ms").d(3.5);
+    w.str("results").array(1);
+    w.map(4).str("poses").array(1).pose(1, 2, 0.5).str("interval_s").d(0.5);
+    w.str("confidence").d(0.9).str("aux").map(2).str("boxes").array(0).str("occupancy").bin("x", 1);
+    return w.bytes();
+  }();
+  const Reply r = decode_reply(payload, 7, kOneToken);
+  ASSERT_TRUE(r.results[0].plan.has_value());
+  EXPECT_EQ(r.results[0].plan->poses[0].y, 2.0);
+  EXPECT_TRUE(r.results[0].aux.boxes.empty());
+
+  Writer hello;
+  hello.map(8).str("type").str("hello").str("protocol").i(1).str("policy").str("p");
+  hello.str("sensors").map(1).str("radar").array(1).i(3);
+  hello.str("inputs").array(0).str("max_batch").i(2);
+  hello.str("sampling").map(3).str("num_poses").i(8).str("interval_s").i(1).str("horizon_s").d(8);
+  hello.str("gpu").str("A100");
+  const ServerHello h = decode_server_hello(hello.bytes());
+  EXPECT_EQ(h.max_batch, 2);
+  EXPECT_EQ(h.sampling.interval_s, 1.0);
+  EXPECT_TRUE(h.sensors.empty());
+}
+
+TEST(RemoteProtocol, ErrorMessagesMustCarryAMessage) {
+  Writer no_message;
+  no_message.map(2).str("type").str("error").str("id").i(7);
+  EXPECT_EQ(protocol_error([&] { decode_reply(no_message.bytes(), 7, kOneToken); }),
+            "reply.message: missing");
+  EXPECT_EQ(protocol_error([&] { decode_server_hello(no_message.bytes()); }),
+            "hello.message: missing");
+  // A refused hello with an id still says so.
+  try {
+    decode_server_hello(encode_error("busy", 0));
+    FAIL() << "no ServerRefused";
+  } catch (const ServerRefused& e) {
+    EXPECT_STREQ(e.what(), "busy");
+    ASSERT_TRUE(e.id.has_value());
+    EXPECT_EQ(*e.id, 0u);
+  }
+  // A result without a plan or a reason is still sent as an error.
+  Reply reply;
+  reply.id = 7;
+  reply.results.resize(1);
+  const Reply back = decode_reply(encode_reply(reply), 7, kOneToken);
+  EXPECT_FALSE(back.results[0].plan.has_value());
+  EXPECT_EQ(back.results[0].error, "no plan");
+}
+
+TEST(RemoteProtocol, ClientHelloNeedsItsFields) {
+  Writer no_client;
+  no_client.map(3).str("type").str("hello").str("protocol").i(1).str("config").map(0);
+  EXPECT_EQ(protocol_error([&] { decode_client_hello(no_client.bytes()); }),
+            "hello.client: missing");
+  Writer list_config;
+  list_config.map(4).str("type").str("hello").str("protocol").i(1).str("client").str("x");
+  list_config.str("config").array(0);
+  EXPECT_EQ(protocol_error([&] { decode_client_hello(list_config.bytes()); }),
+            "hello.config: a list, expected a map");
+  EXPECT_EQ(protocol_error([&] { decode_client_hello(encode_shutdown()); }),
+            "hello.type: 'shutdown', expected 'hello'");
+}
+
 }  // namespace
 }  // namespace s2sim::policy::remote
