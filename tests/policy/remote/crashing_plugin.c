@@ -1,7 +1,7 @@
 /* A test plugin for isolation: plans like a constant 4 m/s policy, and crashes the process on
  * the scene whose token its config names. Config lines: mode=abort|exit|segv (what crashing
  * means), token=T (the scene that crashes it), inputs=N (S2simPolicyInput bits to ask for),
- * thread_safe=0|1. */
+ * thread_safe=0|1. Pose y values report the ABI v1 images it received (see plan()). */
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,6 +69,15 @@ static int32_t plan(void* h, const S2simObservation* obs, S2simTrajectory* out) 
     out->poses[i].x = 2.0 * (i + 1);
     out->poses[i].y = 0.0;
     out->poses[i].heading = 0.0;
+  }
+  /* What arrived as ABI v1 images (rebuilt by policy-host from the protocol's cameras): their
+   * number, and the first one's width, height and first byte. */
+  out->poses[0].y = obs->num_images;
+  if (obs->num_images > 0) {
+    out->poses[1].y = obs->images[0].width;
+    out->poses[2].y = obs->images[0].height;
+    out->poses[3].y = obs->images[0].data[0];
+    out->poses[4].y = obs->images[0].name && strcmp(obs->images[0].name, "cam_f0") == 0;
   }
   out->num_poses = 8;
   out->interval_s = 0.5;

@@ -25,6 +25,8 @@
 #include <s2sim/policy/policy_config.h>
 #include <s2sim/policy/policy_host.h>
 #include <s2sim/policy/remote_policy.h>
+#include <s2sim/sensors/camera_rig.h>
+#include <s2sim/sensors/sensor_suite.h>
 #include <s2sim/sim/input_error.h>
 
 #include "../../app/cli_run.h"
@@ -596,6 +598,36 @@ TEST_F(RemotePolicyTest, PolicyHostAnnouncesV1CameraBitsAsSensorsAndPrivilegedBi
   EXPECT_EQ(info.inputs, 16u);
   for (std::size_t c = 0; c < 8; ++c) EXPECT_EQ(info.sensors.camera_frames[c], 0x8) << c;
   EXPECT_FALSE(info.sensors.lidar_histogram);
+}
+
+TEST_F(RemotePolicyTest, PolicyHostRebuildsV1ImagesFromTheProtocolsCameras) {
+  auto policy = make_remote_policy(
+      host({"--policy", kPluginDir + "/libcrashing_policy.so", "--policy-config", "inputs=1"}));
+  EXPECT_EQ(policy->info().inputs, 0u);
+  EXPECT_EQ(policy->info().sensors.camera_frames[0], 0x8);
+  sensors::CameraCalibration calibration;
+  calibration.name = "cam_f0";
+  calibration.width_px = 4;
+  calibration.height_px = 2;
+  calibration.intrinsics = {2, 0, 2, 0, 2, 1, 0, 0, 1};
+  calibration.rotation_cam_to_ego = {0, 0, 1, -1, 0, 0, 0, -1, 0};
+  Observation obs = observation(1);
+  sensors::RenderedCamera camera;
+  camera.camera = 0;
+  camera.frame = 3;
+  camera.calibration = &calibration;
+  camera.image.width = 4;
+  camera.image.height = 2;
+  camera.image.rgb.assign(4 * 2 * 3, 0);
+  camera.image.rgb[0] = 77;
+  obs.sensors.cameras.push_back(camera);
+  const Plan plan = policy->plan(obs);
+  ASSERT_EQ(plan.poses.size(), 8u);
+  EXPECT_EQ(plan.poses[0].y, 1.0);  // one image
+  EXPECT_EQ(plan.poses[1].y, 4.0);
+  EXPECT_EQ(plan.poses[2].y, 2.0);
+  EXPECT_EQ(plan.poses[3].y, 77.0);
+  EXPECT_EQ(plan.poses[4].y, 1.0);  // named cam_f0
 }
 
 }  // namespace
