@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -1007,6 +1008,70 @@ TEST(RemoteProtocol, ClientHelloNeedsItsFields) {
             "hello.config: a list, expected a map");
   EXPECT_EQ(protocol_error([&] { decode_client_hello(encode_shutdown()); }),
             "hello.type: 'shutdown', expected 'hello'");
+}
+
+// Random corruption of valid messages: every decoder either succeeds or throws ProtocolError /
+// ServerRefused; nothing else escapes, nothing crashes (run under ASan/UBSan too).
+TEST(RemoteProtocol, CorruptedMessagesNeverEscapeAsOtherErrors) {
+  Fixture f = full_observation();
+  for (auto& cam : f.obs.sensors.cameras) {
+    cam.image.width = 4;
+    cam.image.height = 2;
+    cam.image.rgb.assign(24, 1);
+  }
+  f.obs.sensors.transfuser_camera.reset();
+  f.obs.sensors.lidar_histogram.reset();
+  f.obs.sensors.bev_semantic.reset();
+  f.obs.sensors.lidars[0].cloud.num_points = 3;
+  f.obs.sensors.lidars[0].cloud.data.resize(18);
+  const Observation* batch[] = {&f.obs};
+  Reply reply;
+  reply.id = 7;
+  PlanResult ok;
+  ok.plan = Plan{{{1, 2, 3}, {4, 5, 6}}, 0.5};
+  ok.aux.boxes = {{1, 2, 3, 4, 5}};
+  reply.results = {ok};
+  const std::vector<Bytes> seeds = {encode_plan(3, batch, kPrivileged), encode_reply(reply),
+                                    encode_server_hello(full_server_hello()), encode_error("x", 7)};
+  std::uint32_t x = 2024;
+  const auto next = [&] {
+    x = x * 1664525u + 1013904223u;
+    return x >> 8;
+  };
+  int decoded = 0, refused = 0;
+  for (int round = 0; round < 3000; ++round) {
+    Bytes m = seeds[static_cast<std::size_t>(round) % seeds.size()];
+    const int edits = 1 + static_cast<int>(next() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = next() % m.size();
+      switch (next() % 3) {
+        case 0:
+          m[at] = static_cast<std::uint8_t>(next());
+          break;
+        case 1:
+          m.resize(std::max<std::size_t>(at, 1));
+          break;
+        default:
+          m.insert(m.begin() + static_cast<std::ptrdiff_t>(at), static_cast<std::uint8_t>(next()));
+      }
+    }
+    const std::function<void()> decoders[] = {
+        [&] { decode_plan(m); },         [&] { decode_reply(m, 7, kOneToken); },
+        [&] { decode_server_hello(m); }, [&] { decode_client_hello(m); },
+        [&] { message_type(m); },        [&] { decode_bye(m); }};
+    for (const auto& decode : decoders) {
+      try {
+        decode();
+        ++decoded;
+      } catch (const ProtocolError&) {
+        ++refused;
+      } catch (const ServerRefused&) {
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(decoded, 0);
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace
