@@ -600,6 +600,41 @@ TEST_F(RemotePolicyTest, PolicyHostAnnouncesV1CameraBitsAsSensorsAndPrivilegedBi
   EXPECT_FALSE(info.sensors.lidar_histogram);
 }
 
+// Without --once the host serves one client after another, here over loopback TCP.
+TEST_F(RemotePolicyTest, PolicyHostServesClientsOneAfterAnotherOverTcp) {
+  int port = 0;
+  {
+    auto probe = remote::FrameListener::bind(remote::parse_address("tcp:127.0.0.1:0"));
+    port = probe.address().port;
+  }
+  ASSERT_GT(port, 0);
+  const std::string address = "tcp:127.0.0.1:" + std::to_string(port);
+  const pid_t server = ::fork();
+  ASSERT_GE(server, 0);
+  if (server == 0) {
+    ::execl(kS2sim.c_str(), kS2sim.c_str(), "policy-host", "--policy", "constant_velocity",
+            "--address", address.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int client = 0; client < 2; ++client) {
+    RemotePolicyOptions o;
+    o.address = address;
+    o.start_timeout_s = 30.0;
+    auto policy = make_remote_policy(o);
+    EXPECT_EQ(policy->info().source, "remote:tcp");
+    EXPECT_EQ(policy->info().remote->address_kind, "tcp");
+    EXPECT_EQ(policy->info().name, "constant_velocity");
+    const Plan plan = policy->plan(observation(2 + client));
+    ASSERT_EQ(plan.poses.size(), 8u);
+    EXPECT_NEAR(plan.poses[0].x, 0.5 * (2 + client), 1e-6);
+  }
+  int status = 0;
+  EXPECT_EQ(::waitpid(server, &status, WNOHANG), 0);  // still serving
+  ::kill(server, SIGTERM);
+  ASSERT_EQ(::waitpid(server, &status, 0), server);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+}
+
 TEST_F(RemotePolicyTest, PolicyHostRebuildsV1ImagesFromTheProtocolsCameras) {
   auto policy = make_remote_policy(
       host({"--policy", kPluginDir + "/libcrashing_policy.so", "--policy-config", "inputs=1"}));
