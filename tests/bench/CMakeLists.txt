@@ -54,3 +54,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_remote.cpp)
     S2SIM_PYTHON="${S2SIM_PYTHON}")
   s2sim_warnings(bench_remote)
 endif()
+
+#   OPENBLAS_NUM_THREADS=1 build/tests/bench/bench_torchscript (the TorchScript Ego-Status MLP
+#   plugin, ms per plan)
+if(S2SIM_WITH_TORCH)
+  add_executable(bench_torchscript bench_torchscript.cpp)
+  target_link_libraries(bench_torchscript PRIVATE s2sim_policy benchmark::benchmark)
+  target_compile_definitions(bench_torchscript PRIVATE S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    S2SIM_BINARY_DIR="${CMAKE_BINARY_DIR}" S2SIM_PYTHON="${S2SIM_PYTHON}")
+  s2sim_warnings(bench_torchscript)
+  add_dependencies(bench_torchscript torchscript_policy)
+endif()
