@@ -476,6 +476,39 @@ TEST_F(RemotePolicyTest, PlainAddressReconnects) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }
 
+// The reference server (python/s2sim) against this client: concurrent callers, each answered as
+// the built-in constant_velocity would answer it.
+TEST_F(RemotePolicyTest, ReferencePythonServerAnswersLikeTheBuiltin) {
+  RemotePolicyOptions o;
+  o.server_argv = {"/usr/bin/env", "PYTHONPATH=" + std::string(S2SIM_SOURCE_DIR) + "/python",
+                   S2SIM_PYTHON,   "-m",
+                   "s2sim.serve",  "s2sim.examples.constant_velocity:ConstantVelocityAgent",
+                   "--address",    "{address}",
+                   "--once"};
+  o.start_timeout_s = 60.0;
+  o.batch_wait_ms = 20.0;
+  auto remote = make_remote_policy(o);
+  PolicyConfig config = PolicyConfig::parse({}, "constant_velocity");
+  auto local = make_builtin_policy("constant_velocity", config);
+  std::vector<std::thread> threads;
+  std::atomic<int> same{0};
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      Observation obs = observation(t + 1);
+      obs.ego_history[3].vy = 0.125 * t;
+      const Plan a = remote->plan(obs), b = local->plan(obs);
+      bool equal = a.poses.size() == b.poses.size() && a.interval_s == b.interval_s;
+      for (std::size_t k = 0; equal && k < a.poses.size(); ++k) {
+        equal = a.poses[k].x == b.poses[k].x && a.poses[k].y == b.poses[k].y &&
+                a.poses[k].heading == b.poses[k].heading;
+      }
+      if (equal) ++same;
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(same.load(), 8);
+}
+
 // ---- s2sim policy-host ------------------------------------------------------------------------
 
 RemotePolicyOptions host(std::vector<std::string> args) {
