@@ -11,7 +11,8 @@ It misbehaves when asked. Request numbers count `plan` requests over every proce
   --hang-at N         never answer request N (repeatable)
   --reply-at N:KIND   answer request N with KIND: garbage (not msgpack), wrong-id, short
                       (one result too few), not-map, nan (NaN in the first result), error
-                      (an `error` message for the request), result-error (first result fails)
+                      (an `error` message for the request), error-no-id (an `error` naming no
+                      request, then the connection closes), result-error (first result fails)
   --exit-before-listen CODE    exit with CODE without listening
   --slow-start S      sleep S seconds before listening
   --refuse-hello      answer the hello with an `error`
@@ -188,6 +189,9 @@ def serve(args, conn):
             send(conn, reply)
         elif kind == "error":
             send(conn, {"type": "error", "id": msg["id"], "message": "model raised: CUDA OOM"})
+        elif kind == "error-no-id":
+            send(conn, {"type": "error", "message": "fake server: fatal, closing"})
+            return False
         elif kind == "result-error":
             results[0] = {"error": "no route for this scene"}
             send(conn, reply)

@@ -338,6 +338,21 @@ TEST_F(RemotePolicyTest, MalformedRepliesCostTheirObservationsOnly) {
   expect_answer_of(policy->plan(observation(8)), 8);
 }
 
+// An `error` naming no request while a reply is awaited breaks the protocol: the server is
+// restarted and the observation retried.
+TEST_F(RemotePolicyTest, ErrorWithoutIdIsAMalformedReplyAndIsRetried) {
+  auto policy = make_remote_policy(fake({"--reply-at", "1:error-no-id"}));
+  expect_answer_of(policy->plan(observation(1)), 1);
+  EXPECT_EQ(started_pids().size(), 2u);
+  auto twice =
+      make_remote_policy(fake({"--reply-at", "3:error-no-id", "--reply-at", "4:error-no-id"}));
+  const std::string why = plan_error(*twice, observation(1));
+  EXPECT_NE(why.find("server error without a request id"), std::string::npos) << why;
+  EXPECT_NE(why.find("fake server: fatal, closing twice while planning this scene"),
+            std::string::npos)
+      << why;
+}
+
 TEST_F(RemotePolicyTest, MalformedReplyTwiceNamesTheProblem) {
   RemotePolicyOptions o = fake({"--reply-at", "1:wrong-id", "--reply-at", "2:wrong-id"});
   auto policy = make_remote_policy(o);
