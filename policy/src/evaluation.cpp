@@ -87,10 +87,29 @@ int effective_jobs(int jobs) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+// Where a remote policy's restarts are written: the run's log once it is open (the policy is
+// made, and may restart, before the run folder exists).
+class PolicyEvents {
+ public:
+  void attach(std::shared_ptr<spdlog::logger> log) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_ = std::move(log);
+  }
+  void write(const std::string& event) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (log_) log_->warn("{}", event);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
 // The policy to evaluate, and how to make more instances of it.
 struct PolicySetup {
   PolicyFactory factory;
   ordered_json config = ordered_json::object();
+  std::shared_ptr<PolicyEvents> events = std::make_shared<PolicyEvents>();
 };
 
 // "remote:ADDRESS" -> ADDRESS; "remote" -> ""; anything else -> nullopt.
@@ -118,7 +137,8 @@ PolicySetup remote_setup(const EvaluationOptions& o, const PolicyConfig& parsed,
   r.allow_non_loopback = o.allow_non_loopback;
   if (o.isolate) {
     if (address) throw InputError("--isolate: runs an in-process policy, not '" + o.policy + "'");
-    if (!o.policy_server.empty()) throw InputError("--isolate and --policy-server exclude each other");
+    if (!o.policy_server.empty())
+      throw InputError("--isolate and --policy-server exclude each other");
     if (o.policy == "human" || o.policy == "pdm_closed") {
       throw InputError("--isolate: the built-in '" + o.policy +
                        "' reads the scene's ground truth directly and runs in-process only");
@@ -137,11 +157,13 @@ PolicySetup remote_setup(const EvaluationOptions& o, const PolicyConfig& parsed,
     r.address = *address;
     r.server_command = o.policy_server;
     if (r.address.empty() && r.server_command.empty()) {
-      throw InputError("--policy remote: give the server's address (remote:unix:PATH or "
-                       "remote:tcp:127.0.0.1:PORT) or a --policy-server command");
+      throw InputError(
+          "--policy remote: give the server's address (remote:unix:PATH or "
+          "remote:tcp:127.0.0.1:PORT) or a --policy-server command");
     }
   }
   PolicySetup s;
+  r.on_event = [events = s.events](const std::string& e) { events->write(e); };
   s.factory = [r] { return make_remote_policy(r); };
   for (const auto& [key, value] : parsed.entries()) s.config[key] = value;
   return s;
@@ -271,13 +293,13 @@ ordered_json manifest_identity(const EvaluationOptions& o, const scenarios::Scen
   // address is left out: a resumed run may reach the same server somewhere else.
   if (info.remote) {
     const RemotePolicyInfo& r = *info.remote;
-    m["policy"]["remote"] = {{"protocol", r.protocol},
-                             {"address_kind", r.address_kind},
-                             {"server_command", r.server_command},
-                             {"isolated", r.isolated},
-                             {"max_batch", r.max_batch},
-                             {"checkpoint", {{"path", r.checkpoint_path},
-                                             {"sha256", r.checkpoint_sha256}}}};
+    m["policy"]["remote"] = {
+        {"protocol", r.protocol},
+        {"address_kind", r.address_kind},
+        {"server_command", r.server_command},
+        {"isolated", r.isolated},
+        {"max_batch", r.max_batch},
+        {"checkpoint", {{"path", r.checkpoint_path}, {"sha256", r.checkpoint_sha256}}}};
   }
   m["trajectory_sampling"] = {{"num_poses", o.sampling.num_poses},
                               {"interval_s", o.sampling.interval_s}};
@@ -689,6 +711,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
   sim::write_file_atomically(manifest_path.string(), full_manifest.dump(2) + "\n");
 
   auto log = run_logger((dir / "run.log").string());
+  setup.events->attach(log);
   log->info("eval {} with {} ({}), {} scenes, {} jobs{}", o.split_label, policy.info().name,
             scoring::scoring_mode_name(o.mode), scenes.size(), jobs, o.resume ? ", resuming" : "");
 

@@ -287,14 +287,15 @@ class RemotePolicy final : public Policy {
     call->observation = &observation;
     {
       std::unique_lock lock(mutex_);
-      if (!gave_up_message_.empty()) throw PolicyError(gave_up_message_);
-      if (stopping_) throw PolicyError("policy server: the run is shutting down");
+      if (!gave_up_message_.empty()) throw PolicyUnavailable(gave_up_message_);
+      if (stopping_) throw PolicyUnavailable("policy server: the run is shutting down");
       queue_.push_back(call);
     }
     queue_cv_.notify_one();
     std::unique_lock lock(mutex_);
     done_cv_.wait(lock, [&] { return call->done; });
     if (call->plan) return std::move(*call->plan);
+    if (call->unavailable) throw PolicyUnavailable(call->error);
     throw PolicyError(call->error);
   }
 
@@ -304,6 +305,7 @@ class RemotePolicy final : public Policy {
     bool done = false;  // guarded by mutex_
     std::optional<Plan> plan;
     std::string error;
+    bool unavailable = false;   // the server could not be asked (not the policy's answer)
     std::string first_failure;  // dispatcher only: why the first attempt failed
   };
   using CallPtr = std::shared_ptr<Call>;
@@ -319,11 +321,13 @@ class RemotePolicy final : public Policy {
     temp_dir_.clear();
   }
 
-  void complete(const CallPtr& call, std::optional<Plan> plan, std::string error) {
+  void complete(const CallPtr& call, std::optional<Plan> plan, std::string error,
+                bool unavailable = false) {
     {
       std::lock_guard lock(mutex_);
       call->plan = std::move(plan);
       call->error = std::move(error);
+      call->unavailable = unavailable;
       call->done = true;
     }
     done_cv_.notify_all();
@@ -456,8 +460,11 @@ class RemotePolicy final : public Policy {
         return false;
       }
       ++restarts_used_;
-      spdlog::warn("{}; {} ({} of {})", last_reason_, started_ ? "restarting it" : "reconnecting",
-                   restarts_used_, options_.max_restarts);
+      const std::string event = fmt::format("{}; {} ({} of {})", last_reason_,
+                                            started_ ? "restarting it" : "reconnecting",
+                                            restarts_used_, options_.max_restarts);
+      spdlog::warn("{}", event);
+      if (options_.on_event) options_.on_event(event);
       try {
         connect_and_greet(/*first=*/false);
         return true;
@@ -488,7 +495,7 @@ class RemotePolicy final : public Policy {
     while (!batch.empty()) {
       if (!socket_.is_open() && !recover()) {
         const std::string message = gave_up_text();
-        for (const CallPtr& call : batch) complete(call, std::nullopt, message);
+        for (const CallPtr& call : batch) complete(call, std::nullopt, message, true);
         return;
       }
       try {
@@ -504,13 +511,20 @@ class RemotePolicy final : public Policy {
           call->first_failure = last_reason_;
           retry.push_back(call);
         } else if (call->first_failure == last_reason_) {
-          complete(call, std::nullopt, last_reason_ + " twice while planning this scene");
+          complete(call, std::nullopt, last_reason_ + " twice while planning this scene", true);
         } else {
           complete(call, std::nullopt,
-                   last_reason_ + " on the retry (first attempt: " + call->first_failure + ")");
+                   last_reason_ + " on the retry (first attempt: " + call->first_failure + ")",
+                   true);
         }
       }
       batch = std::move(retry);
+      if (batch.size() > 1) {
+        // Retried one at a time, so the scene that broke the server cannot take the other
+        // scenes of its batch down with it a second time.
+        for (const CallPtr& call : batch) process({call});
+        return;
+      }
     }
   }
 

@@ -40,3 +40,16 @@ s2sim_test(test_app_render
 target_compile_definitions(test_app_render PRIVATE
   S2SIM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
 add_dependencies(test_app_render s2sim sensor_probe)
+
+# Remote policies end to end: a Python server s2sim starts, kills, restarts; --isolate.
+s2sim_test(test_app_remote_eval
+  SOURCES
+    remote_eval_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS e2e)
+target_compile_definitions(test_app_remote_eval PRIVATE
+  S2SIM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+add_dependencies(test_app_remote_eval s2sim misbehaving crashing_policy)
+if(S2SIM_WITH_TORCH)
+  add_dependencies(test_app_remote_eval torchscript_policy)
+endif()

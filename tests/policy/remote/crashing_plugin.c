@@ -1,5 +1,5 @@
 /* A test plugin for isolation: plans like a constant 4 m/s policy, and crashes the process on
- * the scene whose token its config names. Config lines: mode=abort|exit|segv (what crashing
+ * the scene whose token its config names. Config lines: mode=abort|exit|exit0|segv (what crashing
  * means), token=T (the scene that crashes it), inputs=N (S2simPolicyInput bits to ask for),
  * thread_safe=0|1. Pose y values report the ABI v1 images it received (see plan()). */
 #include <signal.h>
@@ -62,6 +62,7 @@ static int32_t plan(void* h, const S2simObservation* obs, S2simTrajectory* out) 
   uint32_t i;
   if (p->token[0] && strcmp(obs->scene_token, p->token) == 0) {
     if (strcmp(p->mode, "exit") == 0) _exit(3);
+    if (strcmp(p->mode, "exit0") == 0) exit(0); /* in-process, this once ended a run "successfully" */
     if (strcmp(p->mode, "segv") == 0) raise(SIGSEGV);
     abort();
   }

@@ -20,8 +20,8 @@ enum class ProgressDisplay { kAuto, kBar, kLines, kNone };
 // One `s2sim eval` run. Everything that changes the numbers is recorded in the run's manifest and
 // must match when a run is resumed.
 struct EvaluationOptions {
-  std::string store_path;                  // the split's .sqlite scene store
-  std::string split_label;                 // the name the user gave (manifest, table)
+  std::string store_path;   // the split's .sqlite scene store
+  std::string split_label;  // the name the user gave (manifest, table)
   // A built-in name, a plugin path, or "remote:unix:PATH" / "remote:tcp:HOST:PORT" (a running
   // server; with policy_server, where the started server listens; "remote" alone: anywhere).
   std::string policy;
@@ -60,8 +60,8 @@ struct SceneResult {
   std::int64_t t0_us = 0;
   scenarios::DrivingCommand command = scenarios::DrivingCommand::kUnknown;
   bool valid = false;
-  std::string reason;             // why the scene is invalid
-  bool lost = false;  // the policy could not be asked (PolicyUnavailable): --resume retries it
+  std::string reason;  // why the scene is invalid
+  bool lost = false;   // the policy could not be asked (PolicyUnavailable): --resume retries it
   std::vector<sim::Pose2> poses;  // the submitted trajectory (empty if the policy gave none)
   double interval_s = 0.0;
   scoring::SubScores scores;  // the mode's row (v2: after the human filter)

@@ -11,13 +11,13 @@ namespace s2sim::policy {
 
 // What a remote policy's server said about itself (docs/protocol.md), for the manifest.
 struct RemotePolicyInfo {
-  std::string address_kind;    // "unix" or "tcp"
+  std::string address_kind;  // "unix" or "tcp"
   int protocol = 0;
   std::string server_command;  // "" when s2sim did not start the server
   int max_batch = 1;
   std::string checkpoint_path;
   std::string checkpoint_sha256;
-  bool isolated = false;       // --isolate: an in-process policy in a child process
+  bool isolated = false;  // --isolate: an in-process policy in a child process
 };
 
 struct PolicyInfo {

@@ -4,6 +4,7 @@
 // running server (`--policy remote:ADDRESS`), one s2sim starts and supervises
 // (`--policy-server "COMMAND"`), or an in-process policy isolated in a child (`--isolate`).
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,11 +29,16 @@ struct RemotePolicyOptions {
   int max_restarts = 3;                       // restarts (or reconnects) per run
   double batch_wait_ms = 2.0;                 // how long a batch may wait to fill
   bool allow_non_loopback = false;
+  // Told about restarts and reconnects (besides the warning on stderr), e.g. for the run's log.
+  // Called from the dispatcher thread.
+  std::function<void(const std::string&)> on_event;
 };
 
 // Connects (starting the server first if asked), exchanges hellos and returns the policy; its
 // info() has thread_safe and own_deadline set and `remote` filled in. plan() may be called from
-// many threads: calls are batched up to the server's max_batch. Throws InputError when the server
+// many threads: calls are batched up to the server's max_batch. A call the server could not
+// answer (it died or hung twice, or restarts are used up) throws PolicyUnavailable; a failure
+// the server reported for the observation throws PolicyError. Throws InputError when the server
 // cannot be started or reached, refuses the hello, or speaks another protocol version.
 std::unique_ptr<Policy> make_remote_policy(const RemotePolicyOptions& options);
 
