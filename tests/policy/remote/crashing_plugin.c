@@ -62,7 +62,8 @@ static int32_t plan(void* h, const S2simObservation* obs, S2simTrajectory* out) 
   uint32_t i;
   if (p->token[0] && strcmp(obs->scene_token, p->token) == 0) {
     if (strcmp(p->mode, "exit") == 0) _exit(3);
-    if (strcmp(p->mode, "exit0") == 0) exit(0); /* in-process, this once ended a run "successfully" */
+    if (strcmp(p->mode, "exit0") == 0)
+      exit(0); /* in-process, this once ended a run "successfully" */
     if (strcmp(p->mode, "segv") == 0) raise(SIGSEGV);
     abort();
   }

@@ -28,7 +28,8 @@ inline constexpr int kMaxPoses = 80;
 inline constexpr int kMaxBatch = 1024;
 
 // A message that breaks the protocol (bad msgpack, a missing or mistyped field, a wrong length).
-// The message names the message type and the field, e.g. "reply.results[2].poses[1]: not 3 numbers".
+// The message names the message type and the field, e.g. "reply.results[2].poses[1]: not 3
+// numbers".
 class ProtocolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -51,7 +52,8 @@ struct ServerHello {
   int protocol = kProtocolVersion;
   std::string policy;
   sensors::SensorRequest sensors;
-  std::uint32_t inputs = 0;  // S2SIM_INPUT_PRIVILEGED_OBJECTS / S2SIM_INPUT_PRIVILEGED_MAP bits only
+  std::uint32_t inputs =
+      0;  // S2SIM_INPUT_PRIVILEGED_OBJECTS / S2SIM_INPUT_PRIVILEGED_MAP bits only
   int max_batch = 1;
   TrajectorySampling sampling;
   std::string checkpoint_path;    // "" when the server names none
@@ -60,8 +62,8 @@ struct ServerHello {
 
 // Optional auxiliary outputs of one result (for replays).
 struct AuxOutputs {
-  std::vector<std::uint8_t> bev_semantic;        // empty or 128 x 256
-  std::vector<std::array<double, 5>> boxes;      // x, y, heading, length, width
+  std::vector<std::uint8_t> bev_semantic;    // empty or 128 x 256
+  std::vector<std::array<double, 5>> boxes;  // x, y, heading, length, width
 };
 
 // One observation's answer: a plan, or the reason there is none.
