@@ -44,8 +44,8 @@ sensors::SensorRequest merged(sensors::SensorRequest request, const sensors::Sen
   return request;
 }
 
-// The v1 input bits' share of the rendered sensors, as S2simImages (frame 3 cameras, and the
-// LiDAR histogram as 8-bit counts).
+}  // namespace
+
 void append_v1_images(Observation& obs, const sensors::SensorRequest& v1) {
   for (const sensors::RenderedCamera& c : obs.sensors.cameras) {
     if (c.frame != 3 || !(v1.camera_frames[static_cast<std::size_t>(c.camera)] & 0x8)) continue;
@@ -74,8 +74,6 @@ void append_v1_images(Observation& obs, const sensors::SensorRequest& v1) {
     obs.images.push_back(std::move(image));
   }
 }
-
-}  // namespace
 
 sensors::SensorRequest request_of_inputs(std::uint32_t inputs, const sensors::CameraRig& rig) {
   sensors::SensorRequest request;

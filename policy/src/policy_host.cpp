@@ -47,40 +47,6 @@ sensors::SensorRequest hello_sensors(const PolicyInfo& info) {
   return r;
 }
 
-// Observation::images for the ABI v1 sensor bits, from the delivered sensors (as
-// build_observation makes them in-process).
-void rebuild_v1_images(Observation& obs, std::uint32_t inputs) {
-  const sensors::SensorRequest v1 = v1_request(inputs);
-  for (const sensors::RenderedCamera& c : obs.sensors.cameras) {
-    if (c.frame != 3 || !c.calibration ||
-        !(v1.camera_frames[static_cast<std::size_t>(c.camera)] & sensors::kCurrentFrameMask)) {
-      continue;
-    }
-    SensorImage image;
-    image.name = c.calibration->name;
-    image.width = c.image.width;
-    image.height = c.image.height;
-    image.channels = 3;
-    image.data = c.image.rgb;
-    image.intrinsics = c.calibration->intrinsics;
-    image.sensor_to_ego = sensors::camera_to_ego_matrix(*c.calibration);
-    obs.images.push_back(std::move(image));
-  }
-  if (v1.lidar_histogram && obs.sensors.lidar_histogram) {
-    SensorImage image;
-    image.name = "lidar_bev";
-    image.width = image.height = sensors::kLidarHistogramSize;
-    image.channels = 1;
-    image.data.reserve(obs.sensors.lidar_histogram->size());
-    for (const float v : *obs.sensors.lidar_histogram) {
-      image.data.push_back(static_cast<std::uint8_t>(std::lround(v * 255.0f)));
-    }
-    image.metres_per_pixel = 0.25;
-    for (int i = 0; i < 4; ++i) image.sensor_to_ego[static_cast<std::size_t>(i * 5)] = 1.0;
-    obs.images.push_back(std::move(image));
-  }
-}
-
 remote::PlanResult plan_one(Policy& policy, const Observation& obs) {
   remote::PlanResult result;
   try {
@@ -169,7 +135,9 @@ int serve_connection(Policy& policy, remote::FrameSocket& socket, const PolicyHo
       }
       remote::PlanRequest request = remote::decode_plan(frame);
       for (Observation& obs : request.observations) {
-        if (info.inputs & kV1SensorBits) rebuild_v1_images(obs, info.inputs);
+        if (info.inputs & kV1SensorBits) {
+          append_v1_images(obs, v1_request(info.inputs));  // as build_observation makes them
+        }
       }
       remote::Reply reply;
       reply.id = request.id;

@@ -42,6 +42,10 @@ sensors::SensorRequest request_of_inputs(std::uint32_t inputs, const sensors::Ca
 // Everything a policy needs rendered: its ABI v2 request and what its input bits imply.
 sensors::SensorRequest combined_request(const PolicyInfo& info, const sensors::CameraRig& rig);
 
+// Appends to obs.images the ABI v1 input bits' share of obs.sensors (`v1`, from
+// request_of_inputs): the frame-3 cameras, and the LiDAR histogram as 8-bit counts.
+void append_v1_images(Observation& obs, const sensors::SensorRequest& v1);
+
 // Why a policy's requested inputs cannot be served, or "" if they can.
 std::string unsupported_inputs(std::uint32_t inputs);
 
