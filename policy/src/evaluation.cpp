@@ -30,6 +30,8 @@
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/scoring/scene_scorer.h>
+#include <s2sim/sensors/learning_targets.h>
+#include <s2sim/sensors/sensor_files.h>
 #include <s2sim/sensors/sensor_suite.h>
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/content_hash.h>
@@ -399,6 +401,25 @@ std::map<std::string, const maps::Map*> load_maps(
   return loaded;
 }
 
+// A plan's auxiliary outputs as `<aux_dir>/<token>.json` (the boxes) and
+// `<token>_bev_semantic.png` (class ids as grey levels); docs/formats.md, "Auxiliary outputs".
+void write_plan_aux(const fs::path& aux_dir, const std::string& token, const PlanAux& aux) {
+  fs::create_directories(aux_dir);
+  ordered_json j;
+  j["format"] = "s2sim-aux/1";
+  j["token"] = token;
+  ordered_json boxes = ordered_json::array();
+  for (const auto& b : aux.boxes) boxes.push_back({b[0], b[1], b[2], b[3], b[4]});
+  j["boxes"] = std::move(boxes);
+  const std::string png = token + "_bev_semantic.png";
+  j["bev_semantic"] = aux.bev_semantic.empty() ? ordered_json(nullptr) : ordered_json(png);
+  if (!aux.bev_semantic.empty()) {
+    sensors::write_grey_png(aux_dir / png, sensors::kBevTargetCols, sensors::kBevTargetRows,
+                            aux.bev_semantic);
+  }
+  sim::write_file_atomically((aux_dir / (token + ".json")).string(), j.dump(1) + "\n");
+}
+
 // Everything one scene's evaluation reads, shared by all threads.
 struct SceneEvaluation {
   const scenarios::SceneStore& store;
@@ -407,6 +428,7 @@ struct SceneEvaluation {
   TrajectorySampling sampling;
   GuardedPolicy* policy = nullptr;  // null: rescore the stored trajectory
   const SensorSetup* sensors = nullptr;
+  fs::path aux_dir = {};  // where auxiliary outputs of plans go; empty: nowhere
 
   SceneResult run(const scenarios::SceneSummary& summary, const SceneResult* stored) const {
     SceneResult r;
@@ -448,6 +470,7 @@ struct SceneEvaluation {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         r.poses = std::move(plan.poses);
         r.interval_s = plan.interval_s;
+        if (!plan.aux.empty() && !aux_dir.empty()) write_plan_aux(aux_dir, r.token, plan.aux);
       }
       if (const auto problem = plan_problem(Plan{r.poses, r.interval_s}, sampling)) {
         r.reason = "policy: " + *problem;
@@ -721,7 +744,8 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
 
   scoring::SceneMaps maps;
   const std::map<std::string, const maps::Map*> maps_by_name = load_maps(maps, scenes);
-  SceneEvaluation evaluation{store, maps_by_name, o.mode, o.sampling, &policy, &sensors};
+  SceneEvaluation evaluation{store,   maps_by_name, o.mode,     o.sampling,
+                             &policy, &sensors,     dir / "aux"};
   SceneEvaluation rescoring{store, maps_by_name, o.mode, o.sampling, nullptr};
 
   EvaluationResult result;

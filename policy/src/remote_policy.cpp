@@ -582,6 +582,7 @@ class RemotePolicy final : public Policy {
     for (std::size_t i = 0; i < batch.size(); ++i) {
       remote::PlanResult& r = reply.results[i];
       if (r.plan) {
+        r.plan->aux = std::move(r.aux);
         complete(batch[i], std::move(r.plan), "");
       } else {
         complete(batch[i], std::nullopt, r.error.empty() ? "policy server gave no plan" : r.error);

@@ -199,11 +199,12 @@ void draw_strip(cv::Mat& strip, const ReplayScene& s, std::size_t step) {
                 bgr(ReplayColours::kEgo), cv::FILLED);
 }
 
-void draw_legend(Painter& p) {
+void draw_legend(Painter& p, const ReplayScene& s) {
   p.label("plan", {10, 20}, bgr(ReplayColours::kPlan));
   p.label("human", {60, 20}, bgr(ReplayColours::kHuman));
   p.label("PDM-Closed", {125, 20}, bgr(ReplayColours::kPdmClosed));
   p.label("ego", {230, 20}, bgr(ReplayColours::kEgo));
+  if (!s.predicted_boxes.empty()) p.label("detected", {270, 20}, bgr(ReplayColours::kPredicted));
 }
 
 // The camera panel right of the BEV, at the top: CAM_F0 from the simulated ego at this step.
@@ -237,6 +238,12 @@ cv::Mat render_frame_mat(const ReplayScene& s, int step_in) {
       p.outline_box(o.box, {40, 40, 40}, 1);
     }
   }
+  // The policy's detections are at t0: shown while the world has not moved far from them.
+  if (step < 5) {
+    for (const sim::OrientedBox& b : s.predicted_boxes) {
+      p.outline_box(b, bgr(ReplayColours::kPredicted), 2);
+    }
+  }
   p.path(s.human, bgr(ReplayColours::kHuman), 2, true, true);
   p.path(s.pdm_closed, bgr(ReplayColours::kPdmClosed), 2, false, false);
   p.path(s.plan, bgr(ReplayColours::kPlan), 2, true, true);
@@ -251,7 +258,7 @@ cv::Mat render_frame_mat(const ReplayScene& s, int step_in) {
     p.outline_box(ego, {0, 70, 140}, 1);
   }
   draw_events(p, s, step);
-  draw_legend(p);
+  draw_legend(p, s);
   if (camera) draw_camera(image, s, step);
   draw_strip(strip, s, step);
   return image;

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 #include <s2sim/replay/scene_replay.h>
 #include <s2sim/scenarios/scene_store.h>
@@ -19,6 +22,7 @@
 #include <s2sim/sensors/ground_texture.h>
 #include <s2sim/sensors/trajectory_projection.h>
 #include <s2sim/sim/input_error.h>
+#include <s2sim/sim/json_input.h>
 
 namespace s2sim::replay {
 namespace {
@@ -188,6 +192,31 @@ void add_camera(ReplayScene& out, const maps::Map& map, const scenarios::Scene& 
 
 }  // namespace
 
+namespace {
+
+// The boxes of `<run>/aux/<token>.json` (written when the policy returned auxiliary outputs);
+// none when there is no such file.
+std::vector<sim::OrientedBox> read_predicted_boxes(const std::string& run_dir,
+                                                   const std::string& token) {
+  const std::string path = run_dir + "/aux/" + token + ".json";
+  std::vector<sim::OrientedBox> boxes;
+  if (!std::filesystem::exists(path)) return boxes;
+  const nlohmann::json j = json_input::parse_file(path);
+  const nlohmann::json& list = json_input::field(j, "boxes", path);
+  std::size_t i = 0;
+  for (const nlohmann::json& b : json_input::array_value(list, path + ".boxes")) {
+    const std::string where = path + ".boxes[" + std::to_string(i++) + "]";
+    const auto& values = json_input::array_value(b, where);
+    if (values.size() != 5) throw InputError(where + ": expected [x, y, heading, length, width]");
+    double v[5];
+    for (std::size_t k = 0; k < 5; ++k) v[k] = json_input::finite_number(values[k], where);
+    boxes.push_back({{v[0], v[1], v[2]}, v[3], v[4]});
+  }
+  return boxes;
+}
+
+}  // namespace
+
 ReplayScene RunReplayer::scene(const std::string& token) const {
   const eval::RunFolder& run = impl_->run;
   const eval::RunRow& row = valid_row(run, token);
@@ -231,6 +260,7 @@ ReplayScene RunReplayer::scene(const std::string& token) const {
   out.view = fit_view({out.simulated, out.plan, out.human, out.pdm_closed});
   add_map(out, map, t0, out.view);
   add_camera(out, map, scene, t0, result.simulated);
+  out.predicted_boxes = read_predicted_boxes(run.dir, token);
   return out;
 }
 

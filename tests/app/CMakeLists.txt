@@ -45,7 +45,7 @@ add_dependencies(test_app_render s2sim sensor_probe)
 s2sim_test(test_app_remote_eval
   SOURCES
     remote_eval_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json
+  LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   LABELS e2e)
 target_compile_definitions(test_app_remote_eval PRIVATE
   S2SIM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")

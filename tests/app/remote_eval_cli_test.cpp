@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
 #include "cli_run.h"
@@ -184,7 +186,8 @@ TEST_F(RemoteEvalCli, AnIsolatedPluginThatCrashesCostsOnlyItsScene) {
   const json trajectories = json::parse(file("builtin", "trajectories.json"));
   const std::string token = trajectories["trajectories"][5]["token"];
   const std::string plugin = std::string(S2SIM_TEST_PLUGIN_DIR) + "/libcrashing_policy.so";
-  const std::pair<const char*, const char*> modes[] = {{"segv", "died (signal 11) twice"},
+  // segv: signal 11, or 6 under AddressSanitizer (abort_on_error), which catches it first.
+  const std::pair<const char*, const char*> modes[] = {{"segv", "died (signal "},
                                                        {"abort", "died (signal 6) twice"},
                                                        {"exit0", "exited with status 0 twice"}};
   for (const auto& [mode, reason] : modes) {
@@ -199,12 +202,50 @@ TEST_F(RemoteEvalCli, AnIsolatedPluginThatCrashesCostsOnlyItsScene) {
     EXPECT_EQ(s["invalid_scenes"][0]["token"], token);
     const std::string why = s["invalid_scenes"][0]["reason"];
     EXPECT_NE(why.find(reason), std::string::npos) << mode << ": " << why;
+    EXPECT_NE(why.find("twice while planning this scene"), std::string::npos) << why;
   }
   // In-process, the same plugin takes the whole run down.
   const Result in_process =
       eval(plugin, "crash-in-process", "--policy-config mode=abort --policy-config token=" + token);
   EXPECT_NE(in_process.exit_code, 0);
   EXPECT_FALSE(fs::exists(*dir_ / "crash-in-process" / "scores.csv"));
+}
+
+// Auxiliary outputs in a reply reach the run folder (aux/<token>.json and the BEV prediction as a
+// PNG) and the replay, which outlines the detected box on its t0 frame.
+TEST_F(RemoteEvalCli, AuxiliaryOutputsAreKeptAndDrawnInReplays) {
+  ASSERT_EQ(builtin_->exit_code, 0) << builtin_->err;
+  const Result r = eval("remote", "aux", server("remote_test_agents:AuxAgent"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(file("aux", "scores.csv"), file("builtin", "scores.csv"));
+  const json trajectories = json::parse(file("builtin", "trajectories.json"));
+  const std::string token = trajectories["trajectories"][0]["token"];
+  const json aux = json::parse(read_text(*dir_ / "aux" / "aux" / (token + ".json")));
+  EXPECT_EQ(aux["format"], "s2sim-aux/1");
+  EXPECT_EQ(aux["boxes"], json::parse("[[10.0, 0.0, 0.0, 4.5, 2.0]]"));
+  const cv::Mat bev =
+      cv::imread((*dir_ / "aux" / "aux" / aux["bev_semantic"].get<std::string>()).string(),
+                 cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(bev.rows, 128);
+  ASSERT_EQ(bev.cols, 256);
+  EXPECT_EQ(cv::countNonZero(bev), 16 * 256);
+  EXPECT_EQ(bev.at<std::uint8_t>(15, 100), 1);
+  EXPECT_EQ(bev.at<std::uint8_t>(16, 100), 0);
+
+  // The detected box is drawn in the replay of the run that has it, not in one that has none.
+  const auto predicted_pixels = [&](const std::string& run_name) {
+    const Result replay = run("replay " + (*dir_ / run_name).string() + " " + token + " --out " +
+                              (*dir_ / (run_name + "-replay")).string());
+    EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+    const cv::Mat frame =
+        cv::imread((*dir_ / (run_name + "-replay") / (token + "_000.png")).string());
+    EXPECT_FALSE(frame.empty()) << run_name;
+    cv::Mat mask;
+    cv::inRange(frame, cv::Scalar(255, 230, 0), cv::Scalar(255, 230, 0), mask);
+    return cv::countNonZero(mask);
+  };
+  EXPECT_GT(predicted_pixels("aux"), 40);
+  EXPECT_EQ(predicted_pixels("builtin"), 0);
 }
 
 // The same (untrained, random-init) Ego-Status MLP weights served from Python and run in-process

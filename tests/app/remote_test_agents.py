@@ -57,3 +57,18 @@ class HangOnceAgent(_Saboteur):
         if marker and not Path(marker).exists():
             Path(marker).touch()
             time.sleep(3600)
+
+
+class AuxAgent(ConstantVelocityAgent):
+    """Constant velocity that also reports auxiliary outputs: one detected box 10 m ahead and a
+    BEV prediction with its first 16 rows set to class 1."""
+
+    def compute_trajectories(self, agent_inputs: list[AgentInput]) -> list[Trajectory]:
+        import numpy as np
+
+        trajectories = super().compute_trajectories(agent_inputs)
+        for trajectory in trajectories:
+            bev = np.zeros((128, 256), dtype=np.uint8)
+            bev[:16, :] = 1
+            trajectory.aux = {"boxes": [[10.0, 0.0, 0.0, 4.5, 2.0]], "bev_semantic": bev}
+        return trajectories

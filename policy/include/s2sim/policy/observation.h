@@ -76,10 +76,21 @@ struct Observation {
   const BuiltinWorld* world = nullptr;
 };
 
+// What a policy may return besides its poses, for replays (remote policies: the reply's `aux`,
+// docs/protocol.md): its BEV semantic prediction (empty or kBevTargetRows x kBevTargetCols class
+// ids, the learning target's layout) and its detected boxes (x, y, heading, length, width), all
+// at t0 in the current rear-axle frame.
+struct PlanAux {
+  std::vector<std::uint8_t> bev_semantic;
+  std::vector<std::array<double, 5>> boxes;
+  bool empty() const { return bev_semantic.empty() && boxes.empty(); }
+};
+
 // A plan: poses in the current rear-axle frame at t = interval * (1..n).
 struct Plan {
   std::vector<sim::Pose2> poses;
   double interval_s = 0.5;
+  PlanAux aux = {};
 };
 
 }  // namespace s2sim::policy

@@ -61,10 +61,7 @@ struct ServerHello {
 };
 
 // Optional auxiliary outputs of one result (for replays).
-struct AuxOutputs {
-  std::vector<std::uint8_t> bev_semantic;    // empty or 128 x 256
-  std::vector<std::array<double, 5>> boxes;  // x, y, heading, length, width
-};
+using AuxOutputs = PlanAux;
 
 // One observation's answer: a plan, or the reason there is none.
 struct PlanResult {

@@ -79,6 +79,9 @@ struct ReplayScene {
   // row-major. Empty: no camera panel.
   int camera_width_px = 0, camera_height_px = 0;
   std::vector<std::vector<std::uint8_t>> camera_rgb;  // per simulated step
+  // The boxes the policy detected at t0 (its auxiliary output, `aux/<token>.json` of the run
+  // folder), in the t0 rear-axle frame; drawn as outlines on the frames of the first 0.5 s.
+  std::vector<sim::OrientedBox> predicted_boxes;
 };
 
 // Colours (BGR) of the panel, public so tests can look for them in decoded frames.
@@ -88,6 +91,7 @@ struct ReplayColours {
   static constexpr std::array<std::uint8_t, 3> kHuman = {60, 200, 60};
   static constexpr std::array<std::uint8_t, 3> kPdmClosed = {200, 60, 200};
   static constexpr std::array<std::uint8_t, 3> kInfraction = {0, 0, 230};
+  static constexpr std::array<std::uint8_t, 3> kPredicted = {255, 230, 0};  // cyan
 };
 
 // Builds replays of a run's scenes: the scene from the run's split store (its hash must still be
