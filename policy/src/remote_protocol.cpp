@@ -886,13 +886,22 @@ std::vector<std::uint8_t> encode_plan(std::uint64_t id, std::span<const Observat
   return finish(out);
 }
 
-std::vector<std::uint8_t> encode_shutdown() {
+namespace {
+
+// A message that is nothing but its type (shutdown, bye).
+std::vector<std::uint8_t> encode_type_only(const char* type) {
   ByteStream out;
   Packer pk(out);
   pk.pack_map(1);
   pack_key(pk, "type");
-  pack_str(pk, "shutdown");
+  pack_str(pk, type);
   return finish(out);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_shutdown() {
+  return encode_type_only("shutdown");
 }
 
 std::vector<std::uint8_t> encode_server_hello(const ServerHello& hello) {
@@ -1019,12 +1028,7 @@ std::vector<std::uint8_t> encode_error(const std::string& message,
 }
 
 std::vector<std::uint8_t> encode_bye() {
-  ByteStream out;
-  Packer pk(out);
-  pk.pack_map(1);
-  pack_key(pk, "type");
-  pack_str(pk, "bye");
-  return finish(out);
+  return encode_type_only("bye");
 }
 
 std::string message_type(std::span<const std::uint8_t> payload) {

@@ -576,18 +576,20 @@ def _decode_lidars(obs: Mapping[str, Any], path: str) -> list[Lidar]:
     return lidars
 
 
+# The learning targets' wire dtypes and shapes (docs/protocol.md, observation `targets`).
+TARGET_SPECS: dict[str, tuple[str, tuple[int, ...]]] = {
+    "bev_semantic": ("u1", BEV_SHAPE),
+    "agent_states": ("<f4", (NUM_AGENT_BOXES, 5)),
+    "agent_labels": ("u1", (NUM_AGENT_BOXES,)),
+    "transfuser_camera": ("u1", TRANSFUSER_CAMERA_SHAPE),
+    "lidar_histogram": ("<f4", LIDAR_HISTOGRAM_SHAPE),
+}
+
 def _decode_targets(obs: Mapping[str, Any], path: str) -> dict[str, np.ndarray]:
     p = f"{path}.targets"
     raw = _as_map(obs.get("targets", {}), p)
     targets: dict[str, np.ndarray] = {}
-    specs: dict[str, tuple[str, tuple[int, ...]]] = {
-        "bev_semantic": ("u1", BEV_SHAPE),
-        "agent_states": ("<f4", (NUM_AGENT_BOXES, 5)),
-        "agent_labels": ("u1", (NUM_AGENT_BOXES,)),
-        "transfuser_camera": ("u1", TRANSFUSER_CAMERA_SHAPE),
-        "lidar_histogram": ("<f4", LIDAR_HISTOGRAM_SHAPE),
-    }
-    for key, (dtype, shape) in specs.items():
+    for key, (dtype, shape) in TARGET_SPECS.items():
         if key in raw:
             targets[key] = _bin(raw[key], f"{p}.{key}", dtype, shape)
     if "num_agents" in raw:
@@ -715,14 +717,7 @@ def encode_observation(agent_input: AgentInput, path: str = "plan.observations[0
                            "points": _to_bin(points, f"{path}.lidars[{len(lidars)}].points", "<f4")})
     obs["lidars"] = lidars
     targets: dict[str, Any] = {}
-    specs: dict[str, tuple[str, tuple[int, ...]]] = {
-        "bev_semantic": ("u1", BEV_SHAPE),
-        "agent_states": ("<f4", (NUM_AGENT_BOXES, 5)),
-        "agent_labels": ("u1", (NUM_AGENT_BOXES,)),
-        "transfuser_camera": ("u1", TRANSFUSER_CAMERA_SHAPE),
-        "lidar_histogram": ("<f4", LIDAR_HISTOGRAM_SHAPE),
-    }
-    for key, (dtype, shape) in specs.items():
+    for key, (dtype, shape) in TARGET_SPECS.items():
         if key in agent_input.targets:
             targets[key] = _to_bin(agent_input.targets[key], f"{path}.targets.{key}", dtype, shape)
     if "num_agents" in agent_input.targets:
