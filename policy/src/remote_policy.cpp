@@ -16,6 +16,7 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -75,6 +76,39 @@ std::string status_text(int status, bool through_shell) {
 struct ConversationFailure {
   std::string reason;
 };
+
+// True while a process of group pgid is alive (not a zombie). /bin/sh -c runs the server as its
+// child, and reaping the shell does not mean the server's sockets are closed yet: a restarted
+// server's client could otherwise connect to the dying server's listener.
+bool group_alive(pid_t pgid) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "stat");
+    std::string stat;
+    if (!std::getline(in, stat)) continue;
+    // "pid (comm) state ppid pgrp ...": comm may hold spaces and parentheses.
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    char state = 0;
+    long ppid = 0, pgrp = 0;
+    if (!(rest >> state >> ppid >> pgrp)) continue;
+    if (pgrp == pgid && state != 'Z' && state != 'X') return true;
+  }
+  return false;
+}
+
+void wait_for_group_exit(pid_t pgid) {
+  // SIGKILLed processes are gone within milliseconds; the bound is for an unreaped or
+  // uninterruptible one, which must not hang the run.
+  const auto until = Clock::now() + std::chrono::seconds(5);
+  while (group_alive(pgid) && Clock::now() < until) {
+    ::kill(-pgid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
 
 // A process s2sim started: its own process group, reaped exactly once.
 class ServerProcess {
@@ -138,6 +172,7 @@ class ServerProcess {
       status_ = status;
       // Whatever the server left behind in its group goes too.
       ::kill(-pid_, SIGKILL);
+      wait_for_group_exit(pid_);
     }
     return status_;
   }
@@ -156,7 +191,7 @@ class ServerProcess {
     if (running()) ::kill(-pid_, sig);
   }
 
-  // SIGKILL to the whole group and reap.
+  // SIGKILL to the whole group, reap the leader and wait for the rest of the group to be gone.
   void kill_now() {
     if (!running()) return;
     ::kill(-pid_, SIGKILL);
@@ -164,6 +199,7 @@ class ServerProcess {
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
     status_ = status;
+    wait_for_group_exit(pid_);
   }
 
  private:

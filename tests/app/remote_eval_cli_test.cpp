@@ -119,7 +119,8 @@ TEST_F(RemoteEvalCli, AServerThatHangsMissesItsDeadlineAndIsRestarted) {
            "S2SIM_TEST_MARKER=" + marker);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(fs::exists(marker));
-  EXPECT_EQ(file("hung-once", "scores.csv"), file("builtin", "scores.csv"));
+  EXPECT_EQ(file("hung-once", "scores.csv"), file("builtin", "scores.csv"))
+      << file("hung-once", "run.log") << file("hung-once", "summary.json") << r.err;
 }
 
 TEST_F(RemoteEvalCli, ASceneThatKillsTheServerTwiceIsInvalidAndResumeRetriesIt) {

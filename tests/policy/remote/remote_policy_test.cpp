@@ -267,9 +267,10 @@ TEST_F(RemotePolicyTest, ObservationKillingTheServerTwiceFailsAloneWithTheReason
       EXPECT_EQ(errors[t], "") << "scene " << t;
     }
   }
-  EXPECT_EQ(started_pids().size(), 3u);
-  // The server still works afterwards.
+  // The server still works afterwards. (The restart after the second death happens when the
+  // next observation comes, which for scene 3 planned last is only this one.)
   expect_answer_of(policy->plan(observation(9)), 9);
+  EXPECT_EQ(started_pids().size(), 3u);
 }
 
 TEST_F(RemotePolicyTest, HungServerMissesTheDeadlineAndIsRestarted) {
