@@ -11,6 +11,7 @@ s2sim_library(policy
     src/plan_validation.cpp
     src/python_float.cpp
     src/score_table.cpp
+    src/shard.cpp
     src/policy_config.cpp
     src/plugin_policy.cpp
     src/progress_meter.cpp
@@ -18,6 +19,8 @@ s2sim_library(policy
     src/remote_protocol.cpp
     src/frame_socket.cpp
     src/remote_policy.cpp
+    src/run_folder_safety.cpp
+    src/unexpected_exit_guard.cpp
     src/policy_host.cpp
   PUBLIC_DEPS s2sim_scoring s2sim_sensors s2sim_scenarios s2sim_maps
   PRIVATE_DEPS ${CMAKE_DL_LIBS} Threads::Threads TBB::tbb spdlog::spdlog)

@@ -39,7 +39,9 @@
 #include <s2sim/sim/json_input.h>
 #include <s2sim/sim/version.h>
 
+#include "run_folder_safety.h"
 #include "scene_result_json.h"
+#include "unexpected_exit_guard.h"
 
 namespace s2sim::policy {
 namespace {
@@ -315,6 +317,13 @@ ordered_json manifest_identity(const EvaluationOptions& o, const scenarios::Scen
                     {"distortion", sensors.settings.distortion},
                     {"lidar", lidar_json(sensors.settings.lidar)}};
   }
+  // Only parts of a sharded run have this, and it is all that differs between them (`s2sim
+  // merge` checks the rest and leaves it out of the merged manifest).
+  if (o.shard.count > 0) {
+    m["shard"] = {{"index", o.shard.index},
+                  {"count", o.shard.count},
+                  {"scenes", scenes_of_shard(scenes, o.shard).size()}};
+  }
   return m;
 }
 
@@ -345,7 +354,9 @@ class Journal {
   explicit Journal(const std::string& path) : path_(path) {}
 
   // Reads what an interrupted run finished; a truncated last line (the kill) is dropped and the
-  // file rewritten without it. Scenes lost to an unreachable policy are left to plan again.
+  // file rewritten without it. Scenes lost to an unreachable policy are left to plan again. Any
+  // other line whose checksum does not match was edited or damaged: the run would trust a
+  // result s2sim did not compute, so it stops, naming the line.
   std::map<std::string, SceneResult> load() {
     std::map<std::string, SceneResult> done;
     std::ifstream in(path_);
@@ -354,9 +365,16 @@ class Journal {
     std::size_t line_number = 0;
     for (std::string line; std::getline(in, line);) {
       ++line_number;
+      const bool unterminated = in.eof();
       if (line.empty()) continue;
-      nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-      if (j.is_discarded()) continue;  // cut off mid-write
+      const std::optional<std::string> json = unsealed_journal_line(line);
+      if (!json) {
+        if (unterminated) continue;  // cut off mid-write
+        throw InputError(path_ + ":" + std::to_string(line_number) +
+                         ": damaged or edited journal line (checksum mismatch); delete that "
+                         "line to plan its scene again, or start a new run");
+      }
+      const nlohmann::json j = nlohmann::json::parse(*json);
       SceneResult r = parse_scene_result(j, path_ + ":" + std::to_string(line_number));
       kept += line + "\n";
       if (r.lost) {
@@ -378,7 +396,7 @@ class Journal {
   }
 
   void append(const SceneResult& r) {
-    const std::string line = scene_result_json(r).dump() + "\n";
+    const std::string line = sealed_journal_line(scene_result_json(r).dump()) + "\n";
     std::lock_guard<std::mutex> lock(mutex_);
     std::fwrite(line.data(), 1, line.size(), file_);
     std::fflush(file_);
@@ -390,15 +408,33 @@ class Journal {
   std::mutex mutex_;
 };
 
-// The maps a set of scenes needs, loaded once (compiled-map cache) before the threads start, so
-// an unknown map fails the run up front.
-std::map<std::string, const maps::Map*> load_maps(
-    scoring::SceneMaps& maps, const std::vector<scenarios::SceneSummary>& scenes) {
+// The maps a set of scenes needs, loaded once (compiled-map cache) before the threads start. A
+// map that cannot be loaded (missing, broken network file) costs only its own scenes: they are
+// invalid with the map's error as the reason.
+struct SceneMapTable {
   std::map<std::string, const maps::Map*> loaded;
-  for (const auto& s : scenes) {
-    if (!loaded.count(s.map_name)) loaded.emplace(s.map_name, &maps.get(s.map_name));
+  std::map<std::string, std::string> errors;
+
+  const maps::Map& at(const std::string& map_name) const {
+    if (const auto e = errors.find(map_name); e != errors.end()) throw InputError(e->second);
+    return *loaded.at(map_name);
   }
-  return loaded;
+};
+
+SceneMapTable load_maps(scoring::SceneMaps& maps,
+                        const std::vector<scenarios::SceneSummary>& scenes,
+                        spdlog::logger* log = nullptr) {
+  SceneMapTable table;
+  for (const auto& s : scenes) {
+    if (table.loaded.count(s.map_name) || table.errors.count(s.map_name)) continue;
+    try {
+      table.loaded.emplace(s.map_name, &maps.get(s.map_name));
+    } catch (const InputError& e) {
+      table.errors.emplace(s.map_name, e.what());
+      if (log) log->warn("map {} cannot be loaded, its scenes are invalid: {}", s.map_name, e.what());
+    }
+  }
+  return table;
 }
 
 // A plan's auxiliary outputs as `<aux_dir>/<token>.json` (the boxes) and
@@ -423,7 +459,7 @@ void write_plan_aux(const fs::path& aux_dir, const std::string& token, const Pla
 // Everything one scene's evaluation reads, shared by all threads.
 struct SceneEvaluation {
   const scenarios::SceneStore& store;
-  const std::map<std::string, const maps::Map*>& maps_by_name;
+  const SceneMapTable& maps_by_name;
   ScoringMode mode;
   TrajectorySampling sampling;
   GuardedPolicy* policy = nullptr;  // null: rescore the stored trajectory
@@ -449,7 +485,7 @@ struct SceneEvaluation {
     }
     try {
       const scenarios::Scene scene = store.load(summary.token);
-      const maps::Map& map = *maps_by_name.at(scene.map_name);
+      const maps::Map& map = maps_by_name.at(scene.map_name);
       const scoring::ScorerVersion version = scoring::scorer_version(mode);
       const scoring::PreparedScene prepared = scoring::prepare_scene(scene, map, version);
       if (!stored) {
@@ -695,11 +731,29 @@ std::string summary_table(const std::string& split, const std::string& policy, S
   return std::string(head) + header + "\n" + values + "\n";
 }
 
+void write_run_results(const std::string& run_dir, const std::string& split_label,
+                       const std::string& policy_name, ScoringMode mode, int jobs,
+                       EvaluationResult& result) {
+  const fs::path dir(run_dir);
+  sim::write_file_atomically((dir / "scores.csv").string(),
+                             score_table_csv(mode, score_rows(result.scenes)));
+  sim::write_file_atomically((dir / "trajectories.json").string(),
+                             trajectories_json(split_label, result.scenes).dump(1) + "\n");
+  result.summary = summary_json(split_label, policy_name, mode, result.scenes, result.resumed,
+                                result.wall_seconds, jobs);
+  sim::write_file_atomically((dir / "summary.json").string(), result.summary.dump(2) + "\n");
+  result.table = summary_table(split_label, policy_name, mode, result.scenes, result.wall_seconds);
+}
+
 EvaluationResult run_evaluation(const EvaluationOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (o.run_dir.empty()) throw InputError("--out: no run folder given");
+  check_run_folder(o.run_dir, o.resume);
+  // From here on a plugin's exit() (in create or plan) must not end s2sim with its status.
+  const UnexpectedExitGuard exit_guard(o.run_dir);
   const scenarios::SceneStore store = scenarios::SceneStore::open(o.store_path);
-  const std::vector<scenarios::SceneSummary> scenes = select_scenes(store, o);
+  store.verify_split_hash();
+  const std::vector<scenarios::SceneSummary> selected = select_scenes(store, o);
+  const std::vector<scenarios::SceneSummary> scenes = scenes_of_shard(selected, o.shard);
   const PolicySetup setup = policy_setup(o);
   GuardedPolicy policy(setup.factory, o.plan_timeout_s);
   if (const std::string missing = unsupported_inputs(policy.info().inputs); !missing.empty()) {
@@ -711,7 +765,10 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
   // The run folder: a new one, or the interrupted run to resume.
   const fs::path dir(o.run_dir);
   const fs::path manifest_path = dir / "manifest.json";
-  ordered_json manifest = manifest_identity(o, store, scenes, policy.info(), setup.config, sensors);
+  ordered_json manifest =
+      manifest_identity(o, store, selected, policy.info(), setup.config, sensors);
+  fs::create_directories(dir);
+  const RunFolderLock lock(dir.string());  // before the manifest is read: one run per folder
   if (fs::exists(manifest_path)) {
     if (!o.resume) {
       throw InputError(o.run_dir +
@@ -723,10 +780,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
     previous.erase("run");
     const std::string diff = first_difference(previous, manifest, "");
     if (!diff.empty()) throw InputError(o.run_dir + ": cannot resume: " + diff);
-  } else if (o.resume && fs::exists(dir) && !fs::is_empty(dir)) {
-    throw InputError(o.run_dir + ": --resume: no manifest.json in this folder");
   }
-  fs::create_directories(dir);
   ordered_json full_manifest = manifest;
   full_manifest["run"] = {
       {"jobs", jobs},
@@ -743,7 +797,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
   journal.open_for_append();
 
   scoring::SceneMaps maps;
-  const std::map<std::string, const maps::Map*> maps_by_name = load_maps(maps, scenes);
+  const SceneMapTable maps_by_name = load_maps(maps, scenes, log.get());
   SceneEvaluation evaluation{store,   maps_by_name, o.mode,     o.sampling,
                              &policy, &sensors,     dir / "aux"};
   SceneEvaluation rescoring{store, maps_by_name, o.mode, o.sampling, nullptr};
@@ -776,6 +830,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             const std::size_t i = pending[k];
+            const UnexpectedExitGuard::Scene in_flight(scenes[i].token);
             SceneResult r = evaluation.run(scenes[i], nullptr);
             if (!r.valid) log->warn("scene {} invalid: {}", r.token, r.reason);
             journal.append(r);
@@ -802,15 +857,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
 
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  sim::write_file_atomically((dir / "scores.csv").string(),
-                             score_table_csv(o.mode, score_rows(result.scenes)));
-  sim::write_file_atomically((dir / "trajectories.json").string(),
-                             trajectories_json(o.split_label, result.scenes).dump(1) + "\n");
-  result.summary = summary_json(o.split_label, policy.info().name, o.mode, result.scenes,
-                                result.resumed, result.wall_seconds, jobs);
-  sim::write_file_atomically((dir / "summary.json").string(), result.summary.dump(2) + "\n");
-  result.table =
-      summary_table(o.split_label, policy.info().name, o.mode, result.scenes, result.wall_seconds);
+  write_run_results(dir.string(), o.split_label, policy.info().name, o.mode, jobs, result);
   log->info("done in {:.1f} s\n{}", result.wall_seconds, result.table);
   return result;
 }
@@ -840,6 +887,7 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
       json_input::field(sampling_json, "interval_s", manifest_file), "interval_s");
 
   const scenarios::SceneStore store = scenarios::SceneStore::open(store_path);
+  store.verify_split_hash();
   const std::string expected_hash = json_input::string_value(
       json_input::field(split, "hash", manifest_file + ".split"), manifest_file + ".split.hash");
   if (store.metadata().split_hash != expected_hash) {
@@ -867,7 +915,7 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
     if (stored.count(s.token)) scenes.push_back(std::move(s));
   }
   scoring::SceneMaps maps;
-  const std::map<std::string, const maps::Map*> maps_by_name = load_maps(maps, scenes);
+  const SceneMapTable maps_by_name = load_maps(maps, scenes);
   SceneEvaluation rescoring{store, maps_by_name, mode, sampling, nullptr};
   const int jobs = effective_jobs(jobs_option);
   EvaluationResult result;

@@ -9,6 +9,7 @@
 
 #include <s2sim/policy/guarded_policy.h>
 #include <s2sim/policy/plan_validation.h>
+#include <s2sim/policy/shard.h>
 #include <s2sim/scenarios/scene.h>
 #include <s2sim/scoring/aggregation.h>
 #include <s2sim/scoring/score_columns.h>
@@ -32,6 +33,9 @@ struct EvaluationOptions {
   bool resume = false;
   std::vector<std::string> tokens;  // only these scenes (split order kept); empty = all
   std::size_t limit = 0;            // only the first N scenes of the split; 0 = all
+  // Only this shard of the selection (`--shard I/N`, policy/shard.h); the run folder is then one
+  // part for `s2sim merge`. A shard may hold no scenes.
+  Shard shard = {};
   double plan_timeout_s = 60.0;     // <= 0: no watchdog
   TrajectorySampling sampling;
   std::uint64_t seed = 0;  // recorded in the manifest; the evaluation itself draws no randomness
@@ -91,6 +95,13 @@ EvaluationResult run_evaluation(const EvaluationOptions& options);
 EvaluationResult rescore_run(const std::string& run_dir, scoring::ScoringMode mode,
                              const std::string& out_dir, int jobs,
                              ProgressDisplay progress = ProgressDisplay::kAuto);
+
+// Writes scores.csv, trajectories.json and summary.json of a run's scenes (split order) into
+// `run_dir` and fills result.summary and result.table: the end of run_evaluation, and what
+// `s2sim merge` writes for the merged parts, so both give the same bytes.
+void write_run_results(const std::string& run_dir, const std::string& split_label,
+                       const std::string& policy_name, scoring::ScoringMode mode, int jobs,
+                       EvaluationResult& result);
 
 // The human-readable table of means (percentages) printed after a run.
 std::string summary_table(const std::string& split, const std::string& policy,
