@@ -14,6 +14,9 @@ option(S2SIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehav
 option(S2SIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(S2SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 option(S2SIM_WITH_TORCH "Build the TorchScript policy plugin (needs libtorch-dev)" ON)
+# libFuzzer harnesses (tests/fuzz, docs/fuzzing.md): needs clang; implies S2SIM_SANITIZE and
+# instruments every library for coverage.
+option(S2SIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -21,6 +24,15 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+if(S2SIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "S2SIM_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  set(S2SIM_SANITIZE ON)
+  # Coverage for libFuzzer in every library; the harnesses add -fsanitize=fuzzer (main) at link.
+  # GCC-only warning names (-Wno-restrict, ...) are not errors for clang.
+  add_compile_options(-fsanitize=fuzzer-no-link -Wno-unknown-warning-option)
+endif()
 if(S2SIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -93,4 +105,8 @@ endforeach()
 if(S2SIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(S2SIM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,40 @@
+# libFuzzer harnesses (docs/fuzzing.md); only configured with S2SIM_FUZZ=ON (clang).
+# Each target gets a ctest smoke run, label "fuzz": a fixed number of executions from its seed
+# corpus (tests/fuzz/<target>/), new inputs going to a scratch folder in the build tree so the
+# source corpus stays as committed. scripts/fuzz.sh runs the targets long.
+
+add_custom_target(s2sim_fuzzers)
+
+# s2sim_fuzzer(<target> RUNS <n> LIBS ... [SOURCES ...])
+function(s2sim_fuzzer target)
+  cmake_parse_arguments(ARG "" "RUNS" "LIBS;SOURCES" ${ARGN})
+  set(name fuzz_${target})
+  add_executable(${name} ${name}.cpp ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  s2sim_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  add_dependencies(s2sim_fuzzers ${name})
+  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
+  # -seed: the same mutations on every CI run; -timeout: one input taking longer is a finding.
+  add_test(NAME ${name}_smoke
+    COMMAND sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" \"$@\""
+      $<TARGET_FILE:${name}> -runs=${ARG_RUNS} -seed=1 -timeout=30 -rss_limit_mb=2048
+      -print_final_stats=1 ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/${target})
+  set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+endfunction()
+
+s2sim_fuzzer(sumo_net RUNS 2000 LIBS s2sim_maps)
+s2sim_fuzzer(scene_json RUNS 20000 LIBS s2sim_scenarios)
+s2sim_fuzzer(scene_codec RUNS 20000 LIBS s2sim_scenarios)
+s2sim_fuzzer(scoring_case RUNS 2000 LIBS s2sim_scoring)
+s2sim_fuzzer(trajectory_file RUNS 20000 LIBS s2sim_scoring nlohmann_json::nlohmann_json)
+s2sim_fuzzer(simulate RUNS 20000
+  SOURCES ${CMAKE_SOURCE_DIR}/sim/app/simulate_command.cpp
+  LIBS s2sim_scoring s2sim_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_simulate PRIVATE ${CMAKE_SOURCE_DIR}/sim/app)
+s2sim_fuzzer(split_yaml RUNS 20000 LIBS s2sim_scenarios)
+s2sim_fuzzer(camera_rig RUNS 20000 LIBS s2sim_sensors)
+s2sim_fuzzer(plugin_reply RUNS 20000 LIBS s2sim_policy s2sim_scoring)
+s2sim_fuzzer(remote_reply RUNS 20000 LIBS s2sim_policy)
