@@ -18,7 +18,8 @@ namespace {
 const s2sim::scoring::SceneScorer& scorer() {
   static const auto sc = s2sim::scoring::read_scoring_case(
       std::string(S2SIM_SOURCE_DIR) + "/tests/fuzz/scoring_case/001_sanity_follow_pdm_empty.json");
-  static const s2sim::scoring::SceneScorer instance(sc.context, s2sim::scoring::ScorerVersion::kNavsimV1);
+  static const s2sim::scoring::SceneScorer instance(sc.context,
+                                                    s2sim::scoring::ScorerVersion::kNavsimV1);
   return instance;
 }
 

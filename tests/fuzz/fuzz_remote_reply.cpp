@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         s2sim::fuzz::property_violated("decode_reply accepted a reply to another request");
       }
       for (const remote::PlanResult& r : reply.results) {
-        if (!r.plan && r.error.empty()) s2sim::fuzz::property_violated("result without plan or error");
+        if (!r.plan && r.error.empty())
+          s2sim::fuzz::property_violated("result without plan or error");
       }
     }
   } catch (const remote::ProtocolError&) {

@@ -5,8 +5,6 @@
 // else escapes, and libFuzzer reports it as a crash: bad input must never surface as a raw
 // library exception, a sanitizer report or an abort.
 
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +14,8 @@
 #include <string>
 #include <string_view>
 
+#include <unistd.h>
+
 namespace s2sim::fuzz {
 
 // The parsers under test read paths: each input goes to one file per process and harness, named
@@ -23,8 +23,7 @@ namespace s2sim::fuzz {
 inline std::string write_input(const std::uint8_t* data, std::size_t size,
                                const std::string& file_name) {
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("s2sim-fuzz-" + std::to_string(::getpid()));
+    auto d = std::filesystem::temp_directory_path() / ("s2sim-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
