@@ -10,6 +10,7 @@ s2sim_library(maps
     src/map_builder.cpp
     src/map_polygon.cpp
     src/map_render.cpp
+    src/map_name.cpp
     src/map_store.cpp
     src/polygon_index.cpp
     src/sumo_import.cpp

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include <s2sim/maps/map_name.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
@@ -326,8 +327,15 @@ Scene decode_scene(std::string_view bytes, const std::string& context) {
   scene.token = r.string();
   scene.log_name = r.string();
   scene.map_name = r.string();
+  // Checked here, not only on import: a store edited by hand must not make a name a path.
+  if (!maps::is_valid_map_name(scene.map_name)) {
+    const bool named = context.find(scene.token) != std::string::npos;
+    throw InputError((named ? context : context + ": scene " + scene.token) + ": map_name: \"" +
+                     scene.map_name + "\" is not a map name (" + maps::kMapNameRule + ")");
+  }
   scene.ego_vehicle_id = r.string();
   scene.t0_us = r.signed_varint();
+  if (scene.t0_us < 0 || scene.t0_us > kMaxT0_us) r.fail("t0_us out of range");
   const std::uint8_t command = r.byte();
   if (command > static_cast<std::uint8_t>(DrivingCommand::kUnknown)) r.fail("bad driving command");
   scene.driving_command = static_cast<DrivingCommand>(command);
@@ -437,7 +445,13 @@ void validate_scene(const Scene& scene, const std::string& context) {
                      "\" is not 16 lowercase hex characters");
   }
   if (scene.log_name.empty()) fail("log_name", "empty");
-  if (scene.map_name.empty()) fail("map_name", "empty");
+  if (!maps::is_valid_map_name(scene.map_name)) {
+    fail("map_name", "\"" + scene.map_name + "\" is not a map name (" + maps::kMapNameRule + ")");
+  }
+  if (scene.t0_us < 0 || scene.t0_us > kMaxT0_us) {
+    fail("t0_us",
+         std::to_string(scene.t0_us) + " is out of range (0 to " + std::to_string(kMaxT0_us) + ")");
+  }
   if (scene.route_roadblock_ids.empty()) fail("route_roadblock_ids", "empty route");
   for (std::size_t i = 0; i < kNumSamples; ++i) {
     const EgoSample& e = scene.ego[i];

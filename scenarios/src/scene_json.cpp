@@ -158,6 +158,12 @@ Scene parse_scene(const json& j, const std::string& context) {
   s.ego_vehicle_id = ji::string_value(ji::field(j, "ego_vehicle_id", ""), "ego_vehicle_id");
   const json& t0 = ji::field(j, "t0_us", "");
   if (!t0.is_number_integer()) throw InputError(context + ": t0_us: expected an integer");
+  // get<int64_t> would wrap 2^63 to INT64_MIN and 2^64-1 to -1: range-check the JSON value.
+  if ((t0.is_number_unsigned() && t0.get<std::uint64_t>() > std::uint64_t(kMaxT0_us)) ||
+      (!t0.is_number_unsigned() && t0.get<std::int64_t>() < 0)) {
+    throw InputError(context + " (scene " + s.token + "): t0_us: " + t0.dump() +
+                     " is out of range (0 to " + std::to_string(kMaxT0_us) + ")");
+  }
   s.t0_us = t0.get<std::int64_t>();
   const std::string command =
       ji::string_value(ji::field(j, "driving_command", ""), "driving_command");

@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <s2sim/maps/map_name.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
@@ -191,7 +192,7 @@ MapSearchPath MapSearchPath::defaults() {
 }
 
 std::string MapSearchPath::find(const std::string& map_name) const {
-  if (map_name.empty() || map_name.find('/') != std::string::npos || map_name[0] == '.') return "";
+  if (!maps::is_valid_map_name(map_name)) return "";
   for (const std::string& dir : directories) {
     for (const std::string& candidate :
          {dir + "/" + map_name + "/" + map_name + ".net.xml", dir + "/" + map_name + ".net.xml"}) {
@@ -289,6 +290,10 @@ SplitDefinition load_split_definition(const std::string& file, const MapSearchPa
     const YAML::Node group = logs[g];
     r.check_keys(group, path, {"map", "seeds", "duration_s", "demand"});
     const std::string map_name = r.text(group, path, "map", true);
+    if (!maps::is_valid_map_name(map_name)) {
+      r.fail(group["map"], path + ".map",
+             "\"" + map_name + "\" is not a map name (" + maps::kMapNameRule + ")");
+    }
     const std::string net_file = maps.find(map_name);
     if (net_file.empty()) {
       std::string searched;

@@ -1,5 +1,7 @@
 #include "s2sim/scoring/scene_maps.h"
 
+#include <s2sim/maps/map_name.h>
+
 #include "s2sim/sim/input_error.h"
 
 namespace s2sim::scoring {
@@ -8,24 +10,22 @@ SceneMaps::SceneMaps(scenarios::MapSearchPath search, maps::LoadOptions options)
     : search_(std::move(search)), options_(std::move(options)) {}
 
 const maps::Map& SceneMaps::get(const std::string& map_name) {
-  const std::lock_guard lock(mutex_);
-  auto& slot = loaded_[map_name];
-  if (!slot) {
-    std::string file = search_.find(map_name);
-    if (file.empty()) {
-      try {
-        file = maps::resolve_map_path(map_name);
-      } catch (const InputError&) {
-        std::string dirs;
-        for (const std::string& d : search_.directories) dirs += (dirs.empty() ? "" : ", ") + d;
-        loaded_.erase(map_name);
-        throw InputError("map '" + map_name + "': no network file of that name in " + dirs +
-                         " and no bundled map");
-      }
-    }
-    slot = std::make_unique<maps::LoadedMap>(maps::load_map(file, options_));
+  // A scene's map name is data from a file: it names a map, it is never a path.
+  if (!maps::is_valid_map_name(map_name)) {
+    throw InputError("map name \"" + map_name + "\" is not valid (" + maps::kMapNameRule + ")");
   }
-  return slot->map;
+  const std::lock_guard lock(mutex_);
+  if (const auto it = loaded_.find(map_name); it != loaded_.end()) return it->second->map;
+  std::string file = search_.find(map_name);
+  if (file.empty()) file = maps::find_bundled_map(map_name);
+  if (file.empty()) {
+    std::string dirs;
+    for (const std::string& d : search_.directories) dirs += (dirs.empty() ? "" : ", ") + d;
+    throw InputError("map '" + map_name + "': no network file of that name in " + dirs +
+                     " and no bundled map");
+  }
+  auto loaded = std::make_unique<maps::LoadedMap>(maps::load_map(file, options_));
+  return loaded_.emplace(map_name, std::move(loaded)).first->second->map;
 }
 
 }  // namespace s2sim::scoring

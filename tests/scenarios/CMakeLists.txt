@@ -3,6 +3,7 @@ s2sim_test(test_scenarios
     demand_test.cpp
     driving_command_test.cpp
     scene_codec_test.cpp
+    scene_input_checks_test.cpp
     scene_json_test.cpp
     scene_store_test.cpp
     scene_test.cpp

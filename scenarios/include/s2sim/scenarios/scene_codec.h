@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -25,8 +26,13 @@ std::string scene_content_hash(const Scene& scene);
 // policy or the scorer can resolve, and it makes generated scenes ~4x smaller.
 void quantise_for_storage(Scene& scene);
 
-// Checks what the types cannot: token format, finite numbers, positive sizes, a route, unique
-// track tokens. Throws InputError naming `context` and the field.
+// The largest t0_us a scene may have: 2^62 us (146,000 years), so that every sample's timestamp
+// (t0_us -1.5 s .. +5 s) and any sum of two of them fits an int64.
+inline constexpr std::int64_t kMaxT0_us = std::int64_t{1} << 62;
+
+// Checks what the types cannot: token format, a map name (maps/map_name.h), 0 <= t0_us <=
+// kMaxT0_us, finite numbers, positive sizes, a route, unique track tokens. Throws InputError
+// naming `context` and the field.
 void validate_scene(const Scene& scene, const std::string& context);
 
 }  // namespace s2sim::scenarios
