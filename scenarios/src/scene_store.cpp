@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 #include <zlib.h>
 
+#include <s2sim/maps/map_name.h>
 #include <s2sim/scenarios/scene_codec.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
@@ -110,6 +111,10 @@ SceneSummary read_summary(Statement& st, const std::string& path) {
   s.token = st.text(0);
   s.log_name = st.text(1);
   s.map_name = st.text(2);
+  if (!maps::is_valid_map_name(s.map_name)) {
+    throw InputError(path + ": scene " + s.token + ": map_name: \"" + s.map_name +
+                     "\" is not a map name (" + maps::kMapNameRule + ")");
+  }
   s.t0_us = st.integer(3);
   s.ego_vehicle_id = st.text(4);
   const auto command = parse_driving_command(st.text(5));
