@@ -347,6 +347,17 @@ std::string first_difference(const ordered_json& run, const ordered_json& now,
   return where + ": the run has " + run.dump() + ", this command " + now.dump();
 }
 
+// The manifest as --resume compares it: `--isolate` runs the same policy in a child process, with
+// the same numbers, so a run may be resumed with it switched on (the cure for a plugin that
+// ended the run by exiting) or off.
+ordered_json without_isolation(ordered_json m) {
+  if (m.contains("policy") && m["policy"].contains("remote") &&
+      m["policy"]["remote"].value("isolated", false)) {
+    m["policy"].erase("remote");
+  }
+  return m;
+}
+
 // The per-scene journal: one JSON line per finished scene, appended and flushed as it finishes,
 // so a killed run loses at most the scene in flight.
 class Journal {
@@ -778,7 +789,8 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
     ordered_json previous =
         ordered_json::parse(json_input::parse_file(manifest_path.string()).dump());
     previous.erase("run");
-    const std::string diff = first_difference(previous, manifest, "");
+    const std::string diff =
+        first_difference(without_isolation(previous), without_isolation(manifest), "");
     if (!diff.empty()) throw InputError(o.run_dir + ": cannot resume: " + diff);
   }
   ordered_json full_manifest = manifest;

@@ -297,6 +297,17 @@ void SceneStore::verify() const {
   }
 }
 
+void SceneStore::verify_split_hash() const {
+  std::vector<TokenAndHash> hashes;
+  for (const SceneSummary& s : list()) hashes.push_back({s.token, s.content_hash});
+  const std::string actual = split_content_hash(hashes);
+  if (actual != impl_->metadata.split_hash) {
+    throw InputError(impl_->path +
+                     ": the store was modified after it was written (its scenes hash to " + actual +
+                     ", its metadata says " + impl_->metadata.split_hash + ")");
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Writing
 

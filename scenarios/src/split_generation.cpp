@@ -127,12 +127,36 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
+constexpr std::string_view kWorkPrefix = ".s2sim-generate-";
+
+// Work directories `.s2sim-generate-<pid>-XXXXXX` in `parent` whose generating process is gone
+// (killed with SIGKILL, which no clean-up survives) are removed.
+void remove_stale_work_directories(const std::string& parent) {
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(kWorkPrefix, 0) != 0) continue;
+    const std::string rest = name.substr(kWorkPrefix.size());
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos) continue;  // not ours, or of an older s2sim
+    const std::string pid_text = rest.substr(0, dash);
+    if (pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  }
+}
+
 // Removes the work directory on every exit path.
 struct WorkDirectory {
   std::string path;
   explicit WorkDirectory(const std::string& parent) {
     fs::create_directories(parent);
-    std::string tmpl = parent + "/.s2sim-generate-XXXXXX";
+    remove_stale_work_directories(parent);
+    std::string tmpl =
+        parent + "/" + std::string(kWorkPrefix) + std::to_string(::getpid()) + "-XXXXXX";
     if (!::mkdtemp(tmpl.data())) {
       throw std::runtime_error(parent +
                                ": cannot create a work directory: " + std::strerror(errno));
@@ -347,6 +371,11 @@ std::vector<std::size_t> select_bursts(const std::vector<std::size_t>& burst_siz
 GenerationReport generate_split(const SplitDefinition& split, const GenerationOptions& options) {
   const auto start = Clock::now();
   if (options.output_file.empty()) throw std::logic_error("generate_split: no output file");
+  if (!options.replace_existing && fs::exists(options.output_file)) {
+    throw InputError(options.output_file +
+                     ": a scene store already exists; pass --force to replace it (its scenes, "
+                     "also any imported ones, are lost)");
+  }
   const fs::path out_path(options.output_file);
   const std::string out_dir =
       out_path.has_parent_path() ? out_path.parent_path().string() : std::string(".");

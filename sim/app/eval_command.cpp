@@ -37,6 +37,7 @@ struct EvalArgs {
   std::string rig = "nuplan";
   bool distortion = false;
   std::string policy_server;
+  bool out_given = false;  // `--out ''` is refused, not taken as "the default folder"
   bool isolate = false;
   int policy_restarts = 3;
   double batch_wait_ms = 2.0;
@@ -110,7 +111,7 @@ void run_eval(const EvalArgs& a) {
   o.mode = parse_mode(a.scorer, /*allow_scorer_only=*/true);
   o.jobs = a.jobs;
   if (a.resume && a.out.empty()) throw InputError("--resume needs --out RUN_FOLDER");
-  o.run_dir = a.out.empty() ? default_run_dir(a) : a.out;
+  o.run_dir = a.out.empty() && !a.out_given ? default_run_dir(a) : a.out;
   o.resume = a.resume;
   o.tokens = split_tokens(a.scenes);
   o.limit = a.limit;
@@ -149,7 +150,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--scorer", a->scorer, "navsim-v1 (default), navsim-v2, navsim-v2-scorer-only");
   cmd->add_option("--jobs,-j", a->jobs, "Threads (default: one per core)");
   cmd->add_option("--out,-o", a->out,
-                  "Run folder (default: results/<time>-<split>-<policy>-<scorer>)");
+                  "Run folder (default: results/<time>-<split>-<policy>-<scorer>)")
+      ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_flag("--resume", a->resume, "Continue an interrupted run in --out");
   cmd->add_option("--scenes", a->scenes, "Only these scene tokens (comma-separated)");
   cmd->add_option("--limit", a->limit, "Only the first N scenes of the split");

@@ -54,13 +54,15 @@ std::string seconds(std::int64_t us) {
   return buffer;
 }
 
-void generate(const std::string& split_arg, int jobs, const std::string& out_dir, bool quiet) {
+void generate(const std::string& split_arg, int jobs, const std::string& out_dir, bool quiet,
+              bool force) {
   const std::string file = sc::split_definition_file(split_arg);
   const sc::SplitDefinition def = sc::load_split_definition(file);
   sc::GenerationOptions options;
   options.jobs =
       jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.output_file = sc::default_store_file(def.name, out_dir);
+  options.replace_existing = force;
   options.progress = !quiet && ::isatty(2);
   if (def.difficulty) {
     options.filter =
@@ -272,15 +274,19 @@ void add_scenes_command(CLI::App& app) {
   CLI::App* scenes = app.add_subcommand("scenes", "Generate and inspect scene splits");
   scenes->require_subcommand(1);
 
-  auto gen = std::make_shared<std::tuple<std::string, int, std::string, bool>>("", 0, "", false);
+  auto gen = std::make_shared<std::tuple<std::string, int, std::string, bool, bool>>("", 0, "",
+                                                                                   false, false);
   CLI::App* g = scenes->add_subcommand("generate", "Generate a split from SUMO traffic");
   g->add_option("--split", std::get<0>(*gen), "Split name or .yaml definition")->required();
   g->add_option("--jobs,-j", std::get<1>(*gen), "Worker processes (default: one per core)");
   g->add_option("--out", std::get<2>(*gen),
                 "Output directory (default: scenarios/data in the source tree)");
   g->add_flag("--quiet,-q", std::get<3>(*gen), "No progress line");
+  g->add_flag("--force", std::get<4>(*gen),
+              "Replace an existing store of the split (its scenes, also imported ones, are lost)");
   g->callback([gen] {
-    generate(std::get<0>(*gen), std::get<1>(*gen), std::get<2>(*gen), std::get<3>(*gen));
+    generate(std::get<0>(*gen), std::get<1>(*gen), std::get<2>(*gen), std::get<3>(*gen),
+             std::get<4>(*gen));
   });
 
   auto list_args = std::make_shared<StoreArgs>();

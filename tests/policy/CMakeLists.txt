@@ -25,6 +25,7 @@ s2sim_test(test_policy
     builtin_policies_test.cpp
     evaluation_test.cpp
     guarded_policy_test.cpp
+    guarded_policy_threads_test.cpp
     idm_lane_follow_test.cpp
     plugin_loading_test.cpp
     python_float_test.cpp

@@ -72,6 +72,10 @@ class SceneStore {
   std::string load_encoded(std::string_view token) const;
   // Re-hashes every scene and the split; throws InputError on the first mismatch.
   void verify() const;
+  // Recomputes the split hash from the index rows' content hashes (cheap: no scene is decoded;
+  // load() checks each scene against its row) and throws InputError naming the store when it
+  // differs from the one in its metadata, which runs record in their manifests.
+  void verify_split_hash() const;
 
  private:
   struct Impl;

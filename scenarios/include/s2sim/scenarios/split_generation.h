@@ -29,6 +29,8 @@ using SceneFilterStage = std::function<std::string(const Scene& scene, const map
 struct GenerationOptions {
   int jobs = 1;             // worker processes, one SUMO each
   std::string output_file;  // the .sqlite store; written through <file>.tmp
+  // An existing output_file is refused (it may hold imported scenes) unless this is set.
+  bool replace_existing = false;
   bool progress = false;    // a live progress line on stderr
   SceneFilterStage filter;  // optional
   // With a filter: each log stops assessing once this many of its scenes passed (0: assess
