@@ -168,15 +168,27 @@ std::vector<sim::Pose2> pose_list(const nlohmann::json& value, const std::string
   return poses;
 }
 
+namespace {
+
+std::string read_whole_file(const std::string& file_path) {
+  std::ifstream in(file_path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+}  // namespace
+
 nlohmann::json parse_file(const std::string& file_path) {
   std::ifstream in(file_path, std::ios::binary);
   if (!in) throw InputError(file_path + ": cannot open file: " + std::strerror(errno));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // Parsed straight from the stream: a copy of the text beside the tree (twice, through a
+  // stringstream) more than doubled the peak memory of big files. Only the error path reads the
+  // text again, to say where the parser stopped.
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
+    const std::string text = read_whole_file(file_path);
     // Translate the byte offset into a line and column a person can jump to.
     std::size_t line = 1, column = 1;
     const std::size_t limit = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
@@ -194,7 +206,7 @@ nlohmann::json parse_file(const std::string& file_path) {
                      exception_detail(e.what()));
   } catch (const nlohmann::json::exception& e) {
     // E.g. a number beyond double range ("1e999"), reported without a position.
-    const std::string where = path_at_parse_error(text);
+    const std::string where = path_at_parse_error(read_whole_file(file_path));
     throw InputError(file_path + ": invalid JSON" + (where.empty() ? "" : " at " + where) + ": " +
                      exception_detail(e.what()));
   }
