@@ -19,6 +19,8 @@ void add_replay_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 // `policy-host`: a built-in or plugin policy served over the remote-policy protocol.
 void add_policy_host_command(CLI::App& app);
+// `merge`: the parts of a sharded run into one run folder.
+void add_merge_command(CLI::App& app);
 // `scenes export-case`, registered on the `scenes` subcommand.
 void add_export_case_command(CLI::App& scenes);
 

@@ -14,6 +14,7 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
+#include "mpi_eval.h"
 #include "split_store.h"
 
 namespace s2sim::app {
@@ -43,6 +44,8 @@ struct EvalArgs {
   double batch_wait_ms = 2.0;
   double server_start_timeout_s = 120.0;
   bool allow_remote = false;
+  std::string shard;  // "I/N"
+  bool mpi = false;
 };
 
 scoring::ScoringMode parse_mode(const std::string& name, bool allow_scorer_only) {
@@ -127,6 +130,16 @@ void run_eval(const EvalArgs& a) {
   o.batch_wait_ms = a.batch_wait_ms;
   o.server_start_timeout_s = a.server_start_timeout_s;
   o.allow_non_loopback = a.allow_remote;
+  if (!a.shard.empty()) o.shard = policy::parse_shard(a.shard);
+  if (a.mpi) {
+    if (!a.shard.empty()) {
+      throw InputError(
+          "--mpi and --shard exclude each other (under --mpi, rank r of N is shard r/N)");
+    }
+    if (a.out.empty()) throw InputError("--mpi needs --out RUN_FOLDER (all ranks write into it)");
+    run_mpi_eval(o);
+    return;
+  }
   const policy::EvaluationResult r = policy::run_evaluation(o);
   std::cout << r.table << "run folder: " << o.run_dir << "\n";
   const std::size_t invalid = r.summary["invalid"].get<std::size_t>();
@@ -183,6 +196,12 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.1, 86400.0));
   cmd->add_flag("--allow-remote", a->allow_remote,
                 "Allow a policy server address off the loopback interface (no authentication)");
+  cmd->add_option("--shard", a->shard,
+                  "Evaluate only shard I of N (0 <= I < N) into --out, a part for s2sim merge");
+  cmd->add_flag("--mpi", a->mpi,
+                std::string("Under mpirun: rank r evaluates shard r/N into OUT/parts/r, rank 0 "
+                            "merges into --out") +
+                    (mpi_available() ? "" : " (not in this build: no MPI)"));
   cmd->callback([a] { run_eval(*a); });
 
   auto r = std::make_shared<std::tuple<std::string, std::string, std::string, int, std::string>>(

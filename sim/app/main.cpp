@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   s2sim::app::add_replay_command(app);
   s2sim::app::add_report_command(app);
   s2sim::app::add_policy_host_command(app);
+  s2sim::app::add_merge_command(app);
 
   try {
     app.parse(argc, argv);

@@ -53,3 +53,11 @@ add_dependencies(test_app_remote_eval s2sim misbehaving crashing_policy)
 if(S2SIM_WITH_TORCH)
   add_dependencies(test_app_remote_eval torchscript_policy)
 endif()
+
+# Sharded runs merged (`eval --shard`, `merge`) and `mpirun -np 2 s2sim eval --mpi`.
+s2sim_test(test_app_shard_merge
+  SOURCES
+    shard_merge_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS e2e)
+add_dependencies(test_app_shard_merge s2sim)
