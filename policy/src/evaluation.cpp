@@ -347,13 +347,20 @@ std::string first_difference(const ordered_json& run, const ordered_json& now,
   return where + ": the run has " + run.dump() + ", this command " + now.dump();
 }
 
-// The manifest as --resume compares it: `--isolate` runs the same policy in a child process, with
-// the same numbers, so a run may be resumed with it switched on (the cure for a plugin that
-// ended the run by exiting) or off.
-ordered_json without_isolation(ordered_json m) {
-  if (m.contains("policy") && m["policy"].contains("remote") &&
-      m["policy"]["remote"].value("isolated", false)) {
+// The manifests as --resume compares them: `--isolate` runs the same policy (policy.spec) in a
+// child process, with the same numbers, so a run may be resumed with it switched on (the cure
+// for a plugin that ended the run by exiting) or off. Only what says how it was run is left out:
+// the remote part, the source (the child's command line instead of the plugin path) and
+// thread_safe (the client to the child is).
+bool isolated(const ordered_json& m) {
+  return m.contains("policy") && m["policy"].contains("remote") &&
+         m["policy"]["remote"].value("isolated", false);
+}
+ordered_json without_isolation(ordered_json m, bool either_isolated) {
+  if (either_isolated && m.contains("policy")) {
     m["policy"].erase("remote");
+    m["policy"].erase("source");
+    m["policy"].erase("thread_safe");
   }
   return m;
 }
@@ -789,8 +796,9 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
     ordered_json previous =
         ordered_json::parse(json_input::parse_file(manifest_path.string()).dump());
     previous.erase("run");
-    const std::string diff =
-        first_difference(without_isolation(previous), without_isolation(manifest), "");
+    const bool either_isolated = isolated(previous) || isolated(manifest);
+    const std::string diff = first_difference(without_isolation(previous, either_isolated),
+                                              without_isolation(manifest, either_isolated), "");
     if (!diff.empty()) throw InputError(o.run_dir + ": cannot resume: " + diff);
   }
   ordered_json full_manifest = manifest;

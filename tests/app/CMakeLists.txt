@@ -61,3 +61,13 @@ s2sim_test(test_app_shard_merge
   LIBS nlohmann_json::nlohmann_json
   LABELS e2e)
 add_dependencies(test_app_shard_merge s2sim)
+
+# What eval and scenes generate must not destroy or trust; a broken map and a plugin's exit().
+s2sim_test(test_app_run_folder_safety
+  SOURCES
+    run_folder_safety_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS e2e)
+target_compile_definitions(test_app_run_folder_safety PRIVATE
+  S2SIM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+add_dependencies(test_app_run_folder_safety s2sim crashing_policy)
