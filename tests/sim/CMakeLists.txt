@@ -5,3 +5,9 @@ s2sim_test(test_sim
     rollout_properties_test.cpp
     trajectory_interpolation_test.cpp
   LIBS s2sim_sim nlohmann_json::nlohmann_json)
+
+# write_file_atomically on devices, links, FIFOs, sockets; an output that is an input.
+s2sim_test(test_sim_atomic_file
+  SOURCES
+    atomic_file_test.cpp
+  LIBS s2sim_sim)
