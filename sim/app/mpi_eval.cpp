@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+// The C API only: OpenMPI's deprecated C++ bindings would need libmpi_cxx.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
 #include <s2sim/eval/run_merge.h>

@@ -30,9 +30,10 @@ class ShardMergeCli : public ::testing::Test {
     dir_ = new fs::path(fs::temp_directory_path() /
                         ("s2sim-shard-merge-cli-" + std::to_string(::getpid())));
     fs::create_directories(*dir_);
-    std::ofstream(*dir_ / "tiny.yaml") << "name: tiny\ntarget_scenes: 12\nwarmup_s: 20\n"
-                                          "logs:\n  - map: grid3\n    seeds: \"1-2\"\n"
-                                          "    duration_s: 60\n";
+    std::ofstream(*dir_ / "tiny.yaml")
+        << "name: tiny\ntarget_scenes: 12\nwarmup_s: 20\nburst_scenes: 2\n"
+           "logs:\n  - map: grid3\n    seeds: \"1-2\"\n"
+           "    duration_s: 60\n";
     generate_ = new Result(run("scenes generate --split " + (*dir_ / "tiny.yaml").string() +
                                " --jobs 2 --out " + dir_->string() + " --quiet"));
   }
@@ -124,7 +125,8 @@ TEST_F(ShardMergeCli, MergedShardsAreTheUnshardedRunForOneTwoAndThreeShards) {
       EXPECT_EQ(shard["scenes"], score_rows(part));
       EXPECT_EQ(read_json(part / "manifest.json")["split"]["scenes"], 12);
       total += score_rows(part);
-      for (const auto& t : read_json(part / "trajectories.json")["trajectories"]) {
+      const json trajectories = read_json(part / "trajectories.json");
+      for (const auto& t : trajectories["trajectories"]) {
         tokens.insert(t["token"].get<std::string>());
       }
     }
