@@ -6,10 +6,10 @@
 
 namespace s2sim::maps::detail {
 
-std::string content_hash_of_files(const std::vector<std::string>& files) {
+std::string content_hash_of_files(const std::vector<std::string>& files, std::size_t max_bytes) {
   sim::Sha256 h;
   for (const std::string& path : files) {
-    const std::string contents = read_file_contents(path);
+    const std::string contents = read_file_contents(path, max_bytes);
     h.update(std::to_string(contents.size()) + ":");
     h.update(contents);
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,7 @@ namespace s2sim::maps::detail {
 
 // SHA-256 of the files' contents, each prefixed by its size and a colon, as 64 hex digits: the
 // content hash of a map's sources (and, with the import parameters, its cache key).
-std::string content_hash_of_files(const std::vector<std::string>& files);
+// Files larger than `max_bytes` (decompressed) are an InputError.
+std::string content_hash_of_files(const std::vector<std::string>& files, std::size_t max_bytes);
 
 }  // namespace s2sim::maps::detail

@@ -1,8 +1,11 @@
 #include "s2sim/maps/map_store.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -119,13 +122,45 @@ AreaObject read_area(Reader& r) {
   return a;
 }
 
+bool finite_within(const Point2& p, double bound) {
+  return std::abs(p.x) <= bound && std::abs(p.y) <= bound;  // false for NaN
+}
+bool points_within(const std::vector<Point2>& points, double bound) {
+  return std::all_of(points.begin(), points.end(),
+                     [&](const Point2& p) { return finite_within(p, bound); });
+}
+
+// The import's bounds (sumo_import.h) hold for what it built: a cache file that passes its
+// checksum but breaks them (a bug, or an edit that re-computed the checksum) is not used.
+// Polygons are lanes grown by their width, so they get twice the room of the input points.
+bool within_import_bounds(const MapData& d) {
+  const double bound = kMaxMapCoordinate_m;
+  const auto number = [&](double v) { return std::abs(v) <= bound; };
+  for (const Lane& l : d.lanes) {
+    if (!points_within(l.centreline, bound) || !number(l.length_m) || !(l.width_m > 0.0) ||
+        !number(l.width_m) || !number(l.speed_limit_mps)) {
+      return false;
+    }
+  }
+  for (const Intersection& i : d.intersections) {
+    if (!finite_within(i.position, bound)) return false;
+  }
+  for (const MapPolygon& p : d.polygons) {
+    if (!points_within(p.ring, 2.0 * bound)) return false;
+    for (const auto& hole : p.holes) {
+      if (!points_within(hole, 2.0 * bound)) return false;
+    }
+  }
+  return true;
+}
+
 std::string env_or_empty(const char* name) {
   const char* v = std::getenv(name);
   return v ? std::string(v) : std::string();
 }
 
 std::string cache_key(const std::vector<std::string>& sources, const ImportOptions& options) {
-  std::string key = detail::content_hash_of_files(sources);
+  std::string key = detail::content_hash_of_files(sources, options.max_file_bytes);
   // The import's parameters are part of what was compiled.
   key += std::to_string(options.gap_closing_m) + ":" + std::to_string(kImportVersion);
   return sim::sha256_hex(key);
@@ -377,6 +412,7 @@ std::optional<MapData> deserialize_map_data(std::string_view bytes) {
       if (!in_range(a.polygons, np) || a.lane < -1 || a.lane >= (int)nl) return std::nullopt;
     }
   }
+  if (!within_import_bounds(d)) return std::nullopt;
   return d;
 }
 
@@ -388,6 +424,7 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
   std::string stem = std::filesystem::path(path).filename().string();
   stem = stem.substr(0, stem.find('.'));
   const std::string cache_file = map_cache_dir() + "/" + stem + "-" + key + ".s2map";
+  std::string cache_warning;
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -397,9 +434,19 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
       const std::string bytes((std::istreambuf_iterator<char>(in)),
                               std::istreambuf_iterator<char>());
       if (auto data = deserialize_map_data(bytes)) {
-        Map map(std::move(*data));
-        return {std::move(map), true, elapsed(), cache_file};
+        try {
+          Map map(std::move(*data));
+          return {std::move(map), true, elapsed(), cache_file, ""};
+        } catch (const std::exception&) {
+          // Indices that cannot be built from it: as stale as a bad checksum.
+        }
       }
+      // Stale, corrupt or out of bounds: rebuilt below, and the rewrite replaces it.
+      cache_warning = cache_file +
+                      ": the compiled map cannot be used (corrupt, old format or "
+                      "out-of-range values); importing " +
+                      path + " again";
+      std::fprintf(stderr, "s2sim: warning: %s\n", cache_warning.c_str());
     }
   }
   MapData data = import_sumo_network(path, options.import);
@@ -413,7 +460,7 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
       // An unwritable cache is not an error: the map was imported.
     }
   }
-  return {std::move(map), false, elapsed(), cache_file};
+  return {std::move(map), false, elapsed(), cache_file, std::move(cache_warning)};
 }
 
 }  // namespace s2sim::maps

@@ -30,6 +30,13 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_
 // Grid margins: a cell is treated as this much larger than it is, so that rounding in the cell
 // index computation can never put a point in a cell whose lists miss its polygon.
 constexpr double kCellMargin = 1e-6;
+// Bounds on the grid whatever the input: cells along either axis, and (cell, item) list entries
+// (8 bytes each while building, 4 after; the bundled maps and LuST need well under 10M), beyond
+// which the cells are made coarser.
+constexpr double kMaxCellsPerSide = 65536.0;
+constexpr std::size_t kMaxGridItems = std::size_t{1} << 25;
+// And the summed bounding boxes of the polygons, in cells, which the build walks one by one.
+constexpr std::size_t kMaxWindowCells = std::size_t{1} << 30;
 
 struct Box {
   double min_x = std::numeric_limits<double>::infinity();
@@ -106,6 +113,88 @@ void for_each_edge(const MapPolygon& poly, F&& f) {
   for (const auto& hole : poly.holes) ring_edges(hole);
 }
 
+// polygon_contains for polygons with many vertices: the crossing rule needs only the edges
+// whose y-span includes p.y (no other edge can cross p's ray or hold p), and horizontal bands
+// find those, so a query costs ~O(1) instead of O(vertices). The answer is exactly
+// polygon_contains's: the same predicates on the same edges (parity over all rings at once is
+// the even-odd rule over the outer ring and the holes).
+class BandedRingTest {
+ public:
+  explicit BandedRingTest(const MapPolygon& poly) : poly_(poly) {
+    std::size_t n = 0;
+    for_each_edge(poly, [&](const Point2&, const Point2&) { ++n; });
+    if (n <= kDirectEdges) return;
+    double span_sum = 0.0;
+    for_each_edge(poly, [&](const Point2& a, const Point2& b) {
+      y0_ = std::min({y0_, a.y, b.y});
+      y1_ = std::max({y1_, a.y, b.y});
+      span_sum += std::abs(b.y - a.y);
+    });
+    // Bands so that the edges, each listed in every band its span meets, take ~5n entries.
+    const double height = y1_ - y0_;
+    const double want = span_sum > 0.0 ? 4.0 * static_cast<double>(n) * height / span_sum : 1.0;
+    bands_ = static_cast<std::size_t>(std::clamp(want, 1.0, static_cast<double>(n)));
+    inv_h_ = height > 0.0 ? static_cast<double>(bands_) / height : 0.0;
+    std::vector<std::size_t> count(bands_ + 1, 0);
+    for_each_edge(poly, [&](const Point2& a, const Point2& b) {
+      for (std::size_t k = band(std::min(a.y, b.y)); k <= band(std::max(a.y, b.y)); ++k) {
+        ++count[k + 1];
+      }
+    });
+    for (std::size_t k = 1; k <= bands_; ++k) count[k] += count[k - 1];
+    start_ = count;
+    edges_.resize(count[bands_]);
+    for_each_edge(poly, [&](const Point2& a, const Point2& b) {
+      for (std::size_t k = band(std::min(a.y, b.y)); k <= band(std::max(a.y, b.y)); ++k) {
+        edges_[count[k]++] = {a, b};
+      }
+    });
+  }
+
+  bool contains(const Point2& p) const {
+    if (bands_ == 0) return polygon_contains(poly_, p);
+    if (!(p.y >= y0_ && p.y <= y1_)) return false;
+    const std::size_t k = band(p.y);
+    bool inside = false;
+    for (std::size_t e = start_[k]; e < start_[k + 1]; ++e) {
+      const Point2& a = edges_[e].first;
+      const Point2& b = edges_[e].second;
+      // The body of ring_side, edge by edge.
+      const bool a_above = a.y > p.y;
+      const bool b_above = b.y > p.y;
+      if (a_above != b_above) {
+        const CGAL::Orientation o = orientation(a, b, p);
+        if (o == CGAL::COLLINEAR) return false;
+        if ((b_above && o == CGAL::LEFT_TURN) || (a_above && o == CGAL::RIGHT_TURN)) {
+          inside = !inside;
+        }
+      } else if (a.y == p.y && b.y == p.y) {
+        if (p.x >= std::min(a.x, b.x) && p.x <= std::max(a.x, b.x)) return false;
+      } else if ((a.y == p.y && a.x == p.x) || (b.y == p.y && b.x == p.x)) {
+        return false;
+      }
+    }
+    return inside;
+  }
+
+ private:
+  static constexpr std::size_t kDirectEdges = 64;
+  // Monotone in y (a subtraction and a multiplication by a positive constant, each rounded), so
+  // an edge spanning y is listed in y's band.
+  std::size_t band(double y) const {
+    const double f = std::floor((y - y0_) * inv_h_);
+    return f <= 0.0 ? 0 : std::min(static_cast<std::size_t>(f), bands_ - 1);
+  }
+
+  const MapPolygon& poly_;
+  double y0_ = std::numeric_limits<double>::infinity();
+  double y1_ = -std::numeric_limits<double>::infinity();
+  double inv_h_ = 0.0;
+  std::size_t bands_ = 0;  // 0: few edges, test the rings directly
+  std::vector<std::size_t> start_;
+  std::vector<std::pair<Point2, Point2>> edges_;
+};
+
 double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
@@ -166,16 +255,27 @@ bool triangulate(const MapPolygon& poly, std::uint32_t index, std::vector<Triang
     std::sort(pts.begin(), pts.end());
     distinct_points = std::unique(pts.begin(), pts.end()) - pts.begin();
   }
-  bool ok = true;
-  for_each_edge(poly, [&](const Point2& a, const Point2& b) {
-    if (!ok) return;
-    if (a.x == b.x && a.y == b.y) return;
-    try {
-      cdt.insert_constraint(KPoint(a.x, a.y), KPoint(b.x, b.y));
-    } catch (...) {
-      ok = false;
+  // All points first (CGAL sorts them spatially), then the edges between them: inserting
+  // constraint by constraint in ring order flips quadratically many edges on long smooth rings
+  // (100,000 points: 17 s, now well under a second). The triangles may differ where points are
+  // cocircular, the covered area and every answer do not.
+  std::vector<KPoint> points;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  const auto add_ring = [&](const std::vector<Point2>& ring) {
+    const std::size_t base = points.size();
+    for (const Point2& p : ring) points.emplace_back(p.x, p.y);
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      if (ring[j].x != ring[i].x || ring[j].y != ring[i].y) edges.emplace_back(base + j, base + i);
     }
-  });
+  };
+  add_ring(poly.ring);
+  for (const auto& h : poly.holes) add_ring(h);
+  bool ok = true;
+  try {
+    cdt.insert_constraints(points.begin(), points.end(), edges.begin(), edges.end());
+  } catch (...) {
+    ok = false;
+  }
   if (!ok || cdt.number_of_vertices() != distinct_points || cdt.dimension() != 2) return false;
 
   // Nesting level by breadth-first search from the infinite face, +1 across each constrained
@@ -213,6 +313,7 @@ bool triangulate(const MapPolygon& poly, std::uint32_t index, std::vector<Triang
   const auto inside = [&](Cdt::Face_handle f) {
     return !cdt.is_infinite(f) && f->info().nesting % 2 == 1;
   };
+  const BandedRingTest ring_test(poly);
   const std::size_t first = out.size();
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const Point2 a{f->vertex(0)->point().x(), f->vertex(0)->point().y()};
@@ -223,7 +324,7 @@ bool triangulate(const MapPolygon& poly, std::uint32_t index, std::vector<Triang
     // the triangle (rings that traverse an edge twice make the two rules differ).
     const Point2 g{(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0};
     if (orientation(a, b, g) == CGAL::LEFT_TURN && orientation(b, c, g) == CGAL::LEFT_TURN &&
-        orientation(c, a, g) == CGAL::LEFT_TURN && polygon_contains(poly, g) != in) {
+        orientation(c, a, g) == CGAL::LEFT_TURN && ring_test.contains(g) != in) {
       out.resize(first);
       return false;
     }
@@ -289,26 +390,25 @@ struct PolygonIndex::Impl {
   std::vector<std::uint8_t> block_used{1};
   Box extent;
 
-  int cell_x(double x) const {
-    return std::clamp(static_cast<int>(std::floor((x - origin_x) * inv_cell)), 0, nx - 1);
+  // Clamped before the conversion: a far-away or NaN coordinate must not overflow the int.
+  static int clamped_cell(double f, int n) {
+    return f >= 0.0 ? (f < n - 1 ? static_cast<int>(f) : n - 1) : 0;
   }
-  int cell_y(double y) const {
-    return std::clamp(static_cast<int>(std::floor((y - origin_y) * inv_cell)), 0, ny - 1);
-  }
+  int cell_x(double x) const { return clamped_cell(std::floor((x - origin_x) * inv_cell), nx); }
+  int cell_y(double y) const { return clamped_cell(std::floor((y - origin_y) * inv_cell), ny); }
 
-  void build(double requested_cell) {
-    for (const Box& b : boxes) {
-      extent.add({b.min_x, b.min_y});
-      extent.add({b.max_x, b.max_y});
-    }
-    if (boxes.empty()) return;
-    const double w = std::max(extent.max_x - extent.min_x, 1e-3);
-    const double h = std::max(extent.max_y - extent.min_y, 1e-3);
-    // 1 m cells by default (measured on the bundled maps: most road points then fall in cells a
-    // polygon covers whole, ~2x faster than 4 m cells), coarser where that would exceed 4M cells
-    // (20 MB of grid); never more than 16M cells.
-    cell = requested_cell > 0.0 ? requested_cell : std::max(1.0, std::sqrt(w * h / 4.0e6));
-    cell = std::max(cell, std::sqrt(w * h / 16.0e6));
+  // Lays the grid out with the current `cell` and lists (cell, triangle) and (cell, polygon |
+  // kCoverBit) pairs; false when they would exceed kMaxGridItems.
+  bool fill_grid(double w, double h, std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+    pairs.clear();
+    // At the coarsest grid (2 x 2 cells) every triangle and cover fits 4 times: the doubling of
+    // `cell` in build() always ends.
+    const std::size_t budget = std::max(kMaxGridItems, 4 * (triangles.size() + polygons.size()));
+    std::size_t window_cells = 0;
+    const auto over_budget = [&](const auto& covers) {
+      return pairs.size() + covers.size() > budget ||
+             window_cells > std::max(kMaxWindowCells, 4 * polygons.size());
+    };
     inv_cell = 1.0 / cell;
     origin_x = extent.min_x;
     origin_y = extent.min_y;
@@ -316,7 +416,6 @@ struct PolygonIndex::Impl {
     ny = std::max(1, static_cast<int>(std::ceil(h * inv_cell)) + 1);
     const std::size_t n_cells = static_cast<std::size_t>(nx) * ny;
     covered.assign(n_cells, 0);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;   // (cell, triangle)
     std::vector<std::pair<std::uint32_t, std::uint32_t>> covers;  // (cell, polygon)
     std::vector<std::vector<std::uint32_t>> tris_of(polygons.size());
     for (std::uint32_t t = 0; t < triangles.size(); ++t) tris_of[triangles[t].polygon].push_back(t);
@@ -328,6 +427,7 @@ struct PolygonIndex::Impl {
       const int x0 = cell_x(b.min_x - kCellMargin), x1 = cell_x(b.max_x + kCellMargin);
       const int y0 = cell_y(b.min_y - kCellMargin), y1 = cell_y(b.max_y + kCellMargin);
       const int ww = x1 - x0 + 1;
+      window_cells += static_cast<std::size_t>(ww) * (y1 - y0 + 1);
       const auto cell_of = [&](int ix, int iy) {
         return static_cast<std::uint32_t>(static_cast<std::size_t>(iy) * nx + ix);
       };
@@ -365,9 +465,11 @@ struct PolygonIndex::Impl {
         for (int iy = y0; iy <= y1; ++iy) {
           for (int ix = x0; ix <= x1; ++ix) pairs.emplace_back(cell_of(ix, iy), tris_of[pi][0]);
         }
+        if (over_budget(covers)) return false;
         continue;
       }
       window.assign(static_cast<std::size_t>(ww) * (y1 - y0 + 1), 0);
+      const BandedRingTest ring_test(polygons[pi]);
       const auto win = [&](int ix, int iy) -> std::uint8_t& {
         return window[static_cast<std::size_t>(iy - y0) * ww + (ix - x0)];
       };
@@ -393,7 +495,7 @@ struct PolygonIndex::Impl {
           }
           if (run_state < 0) {
             const Point2 centre{origin_x + (ix + 0.5) * cell, origin_y + (iy + 0.5) * cell};
-            run_state = polygon_contains(polygons[pi], centre) ? 1 : 0;
+            run_state = ring_test.contains(centre) ? 1 : 0;
           }
           if (run_state == 1) {
             win(ix, iy) = 2;
@@ -407,11 +509,38 @@ struct PolygonIndex::Impl {
         for_piece_cells(tri, [&](int ix, int iy) {
           if (win(ix, iy) != 2) pairs.emplace_back(cell_of(ix, iy), t);
         });
+        if (over_budget(covers)) return false;
       }
+      if (over_budget(covers)) return false;
     }
     for (const auto& [c, poly] : covers) pairs.emplace_back(c, kCoverBit | poly);
     covers.clear();
     covers.shrink_to_fit();
+    return true;
+  }
+
+  void build(double requested_cell) {
+    for (const Box& b : boxes) {
+      extent.add({b.min_x, b.min_y});
+      extent.add({b.max_x, b.max_y});
+    }
+    if (boxes.empty()) return;
+    const double w = std::max(extent.max_x - extent.min_x, 1e-3);
+    const double h = std::max(extent.max_y - extent.min_y, 1e-3);
+    // 1 m cells by default (measured on the bundled maps: most road points then fall in cells a
+    // polygon covers whole, ~2x faster than 4 m cells), coarser where that would exceed 4M cells
+    // (20 MB of grid); never more than 16M cells.
+    cell = requested_cell > 0.0 ? requested_cell : std::max(1.0, std::sqrt(w * h / 4.0e6));
+    cell = std::max(cell, std::sqrt(w * h / 16.0e6));
+    // A long thin extent (one lane 1e7 m long) would pass the area bound with billions of cells
+    // along one axis.
+    cell = std::max(cell, std::max(w, h) / kMaxCellsPerSide);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cell, item)
+    // Triangles much larger than the cells (a huge polygon among small ones) list themselves in
+    // very many cells: coarser cells until the lists fit the budget, so no input can make the
+    // index allocate without bound.
+    while (!fill_grid(w, h, pairs)) cell *= 2.0;
+    const std::size_t n_cells = static_cast<std::size_t>(nx) * ny;
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     if (pairs.size() >= kCoverBit) throw std::length_error("PolygonIndex: too many grid items");

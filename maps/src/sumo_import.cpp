@@ -48,13 +48,15 @@ std::vector<std::string> import_sources(const std::string& net_path, const Impor
 
 MapData import_sumo_network(const std::string& net_path, const ImportOptions& options) {
   const std::vector<std::string> sources = import_sources(net_path, options);
-  detail::SumoNet net = detail::read_sumo_net(net_path);
-  for (std::size_t i = 1; i < sources.size(); ++i) detail::read_sumo_additional(sources[i], net);
+  detail::SumoNet net = detail::read_sumo_net(net_path, options.max_file_bytes);
+  for (std::size_t i = 1; i < sources.size(); ++i) {
+    detail::read_sumo_additional(sources[i], net, options.max_file_bytes);
+  }
   MapData data = detail::build_map(net, options.gap_closing_m);
   data.name = network_stem(net_path);
   data.source = net_path;
   data.additional_files.assign(sources.begin() + 1, sources.end());
-  data.content_hash = detail::content_hash_of_files(sources);
+  data.content_hash = detail::content_hash_of_files(sources, options.max_file_bytes);
   for (std::string& w : net.warnings) data.warnings.push_back(std::move(w));
   return data;
 }

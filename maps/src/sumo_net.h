@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <s2sim/maps/map_polygon.h>
+#include <s2sim/maps/sumo_import.h>
 
 // The parts of a SUMO network (.net.xml, SUMO 1.x format) and of SUMO additional files that the
 // map needs, as read, before any geometry is built. Line numbers point into the source file for
@@ -88,12 +89,14 @@ struct SumoNet {
 // Reads a .net.xml or .net.xml.gz. Throws s2sim::InputError naming the file, line and element
 // for malformed XML, missing or non-numeric attributes, shapes with fewer than 2 points and
 // unsupported network versions.
-SumoNet read_sumo_net(const std::string& path);
+SumoNet read_sumo_net(const std::string& path, std::size_t max_bytes = kMaxMapFileBytes);
 
 // Adds the parking areas of a SUMO additional file to `net`.
-void read_sumo_additional(const std::string& path, SumoNet& net);
+void read_sumo_additional(const std::string& path, SumoNet& net,
+                          std::size_t max_bytes = kMaxMapFileBytes);
 
-// Reads a whole file, gunzipping .gz files. Throws s2sim::InputError if it cannot be read.
-std::string read_file_contents(const std::string& path);
+// Reads a whole file, gunzipping .gz files. Throws s2sim::InputError if it cannot be read or
+// holds more than `max_bytes` (decompressed; inflating stops there).
+std::string read_file_contents(const std::string& path, std::size_t max_bytes = kMaxMapFileBytes);
 
 }  // namespace s2sim::maps::detail

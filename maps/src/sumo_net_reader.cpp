@@ -16,6 +16,9 @@
 namespace s2sim::maps::detail {
 namespace {
 
+constexpr const char* kCoordinateLimitText = "2e7 m";
+static_assert(kMaxMapCoordinate_m == 2.0e7, "update kCoordinateLimitText");
+
 // Byte offset -> 1-based line number.
 class LineTable {
  public:
@@ -108,6 +111,21 @@ class ElementReader {
         fail(std::string("attribute '") + name + "': \"" + std::string(token) +
              "\" is not an x,y point");
       }
+      if (std::abs(xyz[0]) > kMaxMapCoordinate_m || std::abs(xyz[1]) > kMaxMapCoordinate_m) {
+        fail(std::string("attribute '") + name + "': point " + std::to_string(pts.size()) + " \"" +
+             std::string(token) +
+             "\" is outside the supported range |x|, |y| <= " + kCoordinateLimitText);
+      }
+      if (pts.size() == kMaxShapePoints) {
+        std::size_t total = 0;
+        for (std::size_t k = 0; k < s.size();) {
+          while (k < s.size() && std::isspace(static_cast<unsigned char>(s[k]))) ++k;
+          if (k < s.size()) ++total;
+          while (k < s.size() && !std::isspace(static_cast<unsigned char>(s[k]))) ++k;
+        }
+        fail(std::string("attribute '") + name + "' has " + std::to_string(total) +
+             " points; at most " + std::to_string(kMaxShapePoints) + " are supported");
+      }
       pts.push_back({xyz[0], xyz[1]});
       i = j;
     }
@@ -120,6 +138,11 @@ class ElementReader {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
       fail(std::string("attribute '") + name + "' is not a finite number: \"" + s + "\"");
+    }
+    // Coordinates, widths, lengths and positions alike: nothing in a map is larger.
+    if (std::abs(v) > kMaxMapCoordinate_m) {
+      fail(std::string("attribute '") + name + "': " + s +
+           " is outside the supported range (magnitude <= " + kCoordinateLimitText + ")");
     }
     return v;
   }
@@ -210,8 +233,8 @@ struct ParsedXml {
   std::unique_ptr<LineTable> lines;
 };
 
-void parse_xml(const std::string& path, ParsedXml& xml) {
-  xml.text = read_file_contents(path);
+void parse_xml(const std::string& path, ParsedXml& xml, std::size_t max_bytes) {
+  xml.text = read_file_contents(path, max_bytes);
   xml.lines = std::make_unique<LineTable>(xml.text);
   const pugi::xml_parse_result res = xml.doc.load_buffer(xml.text.data(), xml.text.size(),
                                                          pugi::parse_default, pugi::encoding_utf8);
@@ -237,18 +260,28 @@ void check_version(const ElementReader& net, const std::string& v) {
 
 }  // namespace
 
-std::string read_file_contents(const std::string& path) {
+std::string read_file_contents(const std::string& path, std::size_t max_bytes) {
+  const auto too_large = [&](const char* what) {
+    return InputError(path + ": " + what + " more than " + std::to_string(max_bytes) +
+                      " bytes (the limit for map files)");
+  };
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file: " + std::strerror(errno));
-  std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string raw;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    raw.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (raw.size() > max_bytes) throw too_large("holds");
+  }
   if (raw.size() < 2 || static_cast<unsigned char>(raw[0]) != 0x1f ||
       static_cast<unsigned char>(raw[1]) != 0x8b) {
     return raw;
   }
+  raw = {};
   gzFile gz = gzopen(path.c_str(), "rb");
   if (!gz) throw InputError(path + ": cannot open gzip file");
   std::string out;
-  char buf[1 << 16];
   for (;;) {
     const int n = gzread(gz, buf, sizeof buf);
     if (n < 0) {
@@ -259,14 +292,19 @@ std::string read_file_contents(const std::string& path) {
     }
     if (n == 0) break;
     out.append(buf, static_cast<std::size_t>(n));
+    // Checked per chunk, so a gzip bomb costs at most max_bytes + 64 KiB of memory.
+    if (out.size() > max_bytes) {
+      gzclose(gz);
+      throw too_large("inflates to");
+    }
   }
   gzclose(gz);
   return out;
 }
 
-SumoNet read_sumo_net(const std::string& path) {
+SumoNet read_sumo_net(const std::string& path, std::size_t max_bytes) {
   ParsedXml xml;
-  parse_xml(path, xml);
+  parse_xml(path, xml, max_bytes);
   const LineTable& lines = *xml.lines;
   const pugi::xml_node root = xml.doc.child("net");
   if (!root) {
@@ -308,6 +346,11 @@ SumoNet read_sumo_net(const std::string& path) {
         if (lane.shape.size() < 2) {
           lr.fail("attribute 'shape' has " + std::to_string(lane.shape.size()) +
                   " point(s); a lane needs at least 2");
+        }
+        if (lane.shape.size() > kWarnShapePoints) {
+          net.warnings.push_back(path + ":" + std::to_string(lr.line()) + ": lane '" + lane.id +
+                                 "' has " + std::to_string(lane.shape.size()) +
+                                 " points; importing lanes this long takes seconds");
         }
         const Permissions p = permissions(lr);
         lane.road = p.road;
@@ -354,9 +397,9 @@ SumoNet read_sumo_net(const std::string& path) {
   return net;
 }
 
-void read_sumo_additional(const std::string& path, SumoNet& net) {
+void read_sumo_additional(const std::string& path, SumoNet& net, std::size_t max_bytes) {
   ParsedXml xml;
-  parse_xml(path, xml);
+  parse_xml(path, xml, max_bytes);
   const pugi::xml_node root = xml.doc.child("additional");
   if (!root) {
     throw InputError(path + ": not a SUMO additional file: the root element is not <additional>");

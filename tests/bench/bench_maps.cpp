@@ -3,7 +3,10 @@
 //   build/tests/bench/bench_maps --benchmark_min_time=1
 // The drivable-area target is <= 100 ns per query on the bundled maps.
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <random>
@@ -16,6 +19,7 @@
 #include <s2sim/maps/centreline.h>
 #include <s2sim/maps/lane_graph.h>
 #include <s2sim/maps/map_store.h>
+#include <s2sim/maps/polygon_index.h>
 #include <s2sim/maps/sumo_import.h>
 #include <s2sim/sensors/bev_raster.h>
 #include <s2sim/sim/oriented_box.h>
@@ -196,6 +200,47 @@ void BM_Import(benchmark::State& state, const char* name) {
   }
 }
 
+// One lane of N points (a gentle S-curve, 0.5 m apart): import time must grow near-linearly
+// with N (it was quadratic: 8,000 points took 22 s).
+void BM_ImportLongLane(benchmark::State& state) {
+  const auto points = static_cast<int>(state.range(0));
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("s2sim_bench_lane_" + std::to_string(::getpid()) + ".net.xml");
+  {
+    std::ofstream out(file);
+    out << "<net version=\"1.9\">\n<edge id=\"E\" from=\"A\" to=\"B\">\n"
+           "<lane id=\"E_0\" index=\"0\" speed=\"13.89\" shape=\"";
+    char buf[64];
+    for (int i = 0; i < points; ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.2f,%.2f", i ? " " : "", i * 0.5,
+                    20.0 * std::sin(i * 0.005));
+      out << buf;
+    }
+    out << "\"/>\n</edge>\n</net>\n";
+  }
+  for (auto _ : state) {
+    const Map map(import_sumo_network(file.string()));
+    benchmark::DoNotOptimize(map.polygons().size());
+  }
+  std::filesystem::remove(file);
+}
+
+// The index of one polygon of N vertices (a scoring case's drivable polygon: 100,000 points took
+// 16.7 s to index).
+void BM_IndexLargePolygon(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  MapPolygon poly{"big", MapLayer::kRoadblock, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
+    const double r = 100.0 + 5.0 * std::sin(40.0 * a);
+    poly.ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  for (auto _ : state) {
+    const PolygonIndex index({poly}, 1.0);
+    benchmark::DoNotOptimize(index.stats().triangles);
+  }
+}
+
 void BM_LoadFromCache(benchmark::State& state, const char* name) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("s2sim_bench_cache_" + std::to_string(::getpid()));
@@ -237,6 +282,17 @@ void register_all() {
         ->Iterations(3);
   }
   benchmark::RegisterBenchmark("CentrelineProgress/500_points", BM_CentrelineProgress);
+  benchmark::RegisterBenchmark("ImportLongLane", BM_ImportLongLane)
+      ->Arg(2000)
+      ->Arg(8000)
+      ->Arg(20000)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
+  benchmark::RegisterBenchmark("IndexLargePolygon", BM_IndexLargePolygon)
+      ->Arg(10000)
+      ->Arg(100000)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
 }
 
 }  // namespace

@@ -37,6 +37,8 @@ struct LoadedMap {
   bool from_cache = false;
   double seconds = 0.0;    // wall time of the import or cache load, indices included
   std::string cache_file;  // where the compiled map is (or would be) cached
+  // Set (and printed on stderr) when a cache file existed but could not be used and was rebuilt.
+  std::string cache_warning = {};
 };
 
 // Loads a map: from the cache when a valid compiled copy keyed by the content hash of the
