@@ -31,7 +31,7 @@ s2sim_fuzzer(scene_codec RUNS 20000 LIBS s2sim_scenarios)
 s2sim_fuzzer(scoring_case RUNS 2000 LIBS s2sim_scoring)
 s2sim_fuzzer(trajectory_file RUNS 20000 LIBS s2sim_scoring nlohmann_json::nlohmann_json)
 s2sim_fuzzer(simulate RUNS 20000
-  SOURCES ${CMAKE_SOURCE_DIR}/sim/app/simulate_command.cpp
+  SOURCES ${CMAKE_SOURCE_DIR}/sim/app/simulate_command.cpp ${CMAKE_SOURCE_DIR}/sim/app/standard_output.cpp
   LIBS s2sim_scoring s2sim_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_simulate PRIVATE ${CMAKE_SOURCE_DIR}/sim/app)
 s2sim_fuzzer(split_yaml RUNS 20000 LIBS s2sim_scenarios)
