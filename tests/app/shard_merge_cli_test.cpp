@@ -92,7 +92,6 @@ void expect_same_run(const fs::path& single, const fs::path& merged) {
   EXPECT_EQ(a.dump(2), b.dump(2)) << merged;
   json ma = read_json(single / "manifest.json"), mb = read_json(merged / "manifest.json");
   EXPECT_FALSE(mb.contains("shard"));
-  EXPECT_FALSE(mb["run"]["merged_from"].empty());
   ma.erase("run");
   mb.erase("run");
   EXPECT_EQ(ma.dump(2), mb.dump(2)) << merged;
@@ -114,6 +113,10 @@ TEST_F(ShardMergeCli, MergedShardsAreTheUnshardedRunForOneTwoAndThreeShards) {
               std::string::npos)
         << merged.out;
     expect_same_run(folder("v1"), folder("v1-merged" + std::to_string(n)));
+    EXPECT_EQ(
+        read_json(folder("v1-merged" + std::to_string(n)) / "manifest.json")["run"]["merged_from"]
+            .size(),
+        n);
     // The parts split the 12 scenes without overlap, and each knows its shard.
     std::size_t total = 0;
     std::set<std::string> tokens;
@@ -133,6 +136,13 @@ TEST_F(ShardMergeCli, MergedShardsAreTheUnshardedRunForOneTwoAndThreeShards) {
     EXPECT_EQ(total, 12u);
     EXPECT_EQ(tokens.size(), 12u);
   }
+  // The merged folder is an ordinary run: --resume takes all 12 scenes from the parts' journals
+  // and writes the same files again.
+  const Result resumed = eval("v1-merged2", "--resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_NE(read_text(folder("v1-merged2") / "run.log").find("12 scenes taken from the journal"),
+            std::string::npos);
+  expect_same_run(folder("v1"), folder("v1-merged2"));
 }
 
 TEST_F(ShardMergeCli, NavsimV2ExtendedComfortIsPairedAsInTheUnshardedRun) {
