@@ -19,3 +19,11 @@ s2sim_test(test_scenarios_sumo
     split_generation_test.cpp
     test_scenes.cpp
   LIBS s2sim_scenarios)
+
+# `scenes import` and `map info` on hostile input, through the real binary.
+s2sim_test(test_scenarios_input_cli
+  SOURCES
+    scene_input_cli_test.cpp
+    test_scenes.cpp
+  LIBS s2sim_scenarios SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(test_scenarios_input_cli s2sim)
