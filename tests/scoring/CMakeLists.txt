@@ -8,6 +8,7 @@ s2sim_test(test_scoring
     pdm_closed_test.cpp
     polygon_predicates_test.cpp
     savitzky_golay_test.cpp
+    scene_maps_test.cpp
     scene_preparation_test.cpp
     scene_scorer_test.cpp
     scoring_case_io_test.cpp
