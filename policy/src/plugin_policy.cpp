@@ -15,7 +15,7 @@
 namespace s2sim::policy {
 namespace {
 
-constexpr std::uint32_t kTrajectoryCapacity = 256;
+constexpr auto kTrajectoryCapacity = static_cast<std::uint32_t>(kPluginTrajectoryCapacity);
 
 // ABI v1's structs are prefixes of v2's: its observation ends where v2's sensor fields begin, and
 // its info struct held name, version, inputs and thread_safe (padded to pointer alignment).

@@ -3,22 +3,31 @@
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <s2sim/eval/run_folder.h>
 #include <s2sim/policy/evaluation.h>
+#include <s2sim/policy/plugin_policy.h>
+#include <s2sim/policy/remote_protocol.h>
 #include <s2sim/scoring/score_columns.h>
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
 #include "mpi_eval.h"
+#include "option_checks.h"
 #include "split_store.h"
 
 namespace s2sim::app {
 namespace {
+
+// Beyond these, a value is a typo rather than a wish (a week of plan time, 4096 threads).
+constexpr std::int64_t kMaxJobs = 4096;
+constexpr double kMaxTimeoutS = 7 * 86400.0;
 
 struct EvalArgs {
   std::string split;
@@ -65,20 +74,18 @@ policy::ProgressDisplay parse_progress(const std::string& s) {
   throw InputError("--progress: expected auto, bar, lines or none, got '" + s + "'");
 }
 
-policy::TrajectorySampling parse_sampling(const std::string& s) {
-  const auto x = s.find('x');
-  try {
-    if (x != std::string::npos) {
-      std::size_t used = 0;
-      const int n = std::stoi(s.substr(0, x), &used);
-      const std::string rest = s.substr(x + 1);
-      std::size_t used2 = 0;
-      const double interval = std::stod(rest, &used2);
-      if (used == x && used2 == rest.size() && n > 0 && interval > 0) return {n, interval};
-    }
-  } catch (const std::exception&) {
-  }
-  throw InputError("--trajectory-sampling: expected POSESxINTERVAL such as 8x0.5, got '" + s + "'");
+// More poses than the policy can hand back would make every scene invalid.
+policy::TrajectorySampling parse_sampling(const std::string& s, const std::string& policy) {
+  const bool remote = policy.rfind("remote", 0) == 0;
+  const ParsedSampling p =
+      remote ? parse_trajectory_sampling(s, policy::remote::kMaxPoses,
+                                         "the remote-policy protocol carries at most " +
+                                             std::to_string(policy::remote::kMaxPoses) + " poses")
+             : parse_trajectory_sampling(s, policy::kPluginTrajectoryCapacity,
+                                         "a policy's trajectory buffer holds " +
+                                             std::to_string(policy::kPluginTrajectoryCapacity) +
+                                             " poses");
+  return {p.num_poses, p.interval_s};
 }
 
 std::vector<std::string> split_tokens(const std::string& list) {
@@ -119,7 +126,7 @@ void run_eval(const EvalArgs& a) {
   o.tokens = split_tokens(a.scenes);
   o.limit = a.limit;
   o.plan_timeout_s = a.plan_timeout_s;
-  o.sampling = parse_sampling(a.sampling);
+  o.sampling = parse_sampling(a.sampling, a.policy);
   o.seed = a.seed;
   o.progress = parse_progress(a.progress);
   o.rig = a.rig;
@@ -148,6 +155,39 @@ void run_eval(const EvalArgs& a) {
   }
 }
 
+// What rescore_run would otherwise do silently: score only the scenes it has trajectories for
+// (exit 0 with fewer rows than the run), or overwrite a run's own scores.csv while its manifest
+// still names the first scorer.
+void check_rescore(const std::string& run_dir, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::equivalent(out_dir, run_dir, ec) && !ec) {
+    throw InputError("--out " + out_dir + ": is the run folder " + run_dir +
+                     " itself (its scores.csv belongs to the scorer its manifest names); "
+                     "give another folder, default RUN/rescore-<scorer>");
+  }
+  if (fs::exists(fs::path(out_dir) / "manifest.json", ec)) {
+    throw InputError("--out " + out_dir +
+                     ": is a run folder (it has a manifest.json); give "
+                     "another folder, default RUN/rescore-<scorer>");
+  }
+  const eval::RunFolder run = eval::read_run_folder(run_dir);
+  const auto trajectories = eval::read_run_trajectories(run);
+  const std::string file = (fs::path(run_dir) / "trajectories.json").string();
+  const std::string counts = " (" + std::to_string(run.rows.size()) + " scenes in scores.csv, " +
+                             std::to_string(trajectories.size()) + " in trajectories.json)";
+  for (const eval::RunRow& row : run.rows) {
+    if (!trajectories.contains(row.token)) {
+      throw InputError(file + ": no trajectory for scene " + row.token + " of the run" + counts);
+    }
+  }
+  for (const auto& [token, trajectory] : trajectories) {
+    if (run.row_index(token) == std::string::npos) {
+      throw InputError(file + ": scene " + token + " is not a scene of the run" + counts);
+    }
+  }
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -159,20 +199,24 @@ void add_eval_command(CLI::App& app) {
                   "Built-in policy name, the path of a plugin (.so), or remote:unix:PATH / "
                   "remote:tcp:127.0.0.1:PORT (a policy server; docs/protocol.md)")
       ->required();
-  cmd->add_option("--policy-config", a->policy_config, "Policy option key=value (repeatable)");
+  cmd->add_option("--policy-config", a->policy_config, "Policy option key=value (repeatable)")
+      ->check(printable_text());
   cmd->add_option("--scorer", a->scorer, "navsim-v1 (default), navsim-v2, navsim-v2-scorer-only");
-  cmd->add_option("--jobs,-j", a->jobs, "Threads (default: one per core)");
+  cmd->add_option("--jobs,-j", a->jobs, "Threads (default 0: one per core)")
+      ->check(whole_in(0, kMaxJobs));
   cmd->add_option("--out,-o", a->out,
                   "Run folder (default: results/<time>-<split>-<policy>-<scorer>)")
       ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_flag("--resume", a->resume, "Continue an interrupted run in --out");
   cmd->add_option("--scenes", a->scenes, "Only these scene tokens (comma-separated)");
-  cmd->add_option("--limit", a->limit, "Only the first N scenes of the split");
+  cmd->add_option("--limit", a->limit, "Only the first N scenes of the split (N >= 1)")
+      ->check(whole_in(1, INT64_MAX));
   cmd->add_option("--plan-timeout", a->plan_timeout_s,
-                  "Seconds a plan may take before its scene is invalid (<= 0: no limit)");
+                  "Seconds a plan may take before its scene is invalid (0: no limit)")
+      ->check(finite_in(0.0, kMaxTimeoutS));
   cmd->add_option("--trajectory-sampling", a->sampling,
                   "Expected plan sampling POSESxINTERVAL (default 8x0.5, NAVSIM's)");
-  cmd->add_option("--seed", a->seed, "Seed recorded in the manifest");
+  cmd->add_option("--seed", a->seed, "Seed recorded in the manifest")->check(unsigned_64());
   cmd->add_option("--progress", a->progress, "auto (bar on a terminal), bar, lines, none");
   cmd->add_option("--rig", a->rig,
                   "Camera rig for policies that ask for cameras: a bundled rig (nuplan, "
@@ -190,10 +234,10 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--batch-wait-ms", a->batch_wait_ms,
                   "How long a batch for a remote policy may wait to fill (default 2)")
-      ->check(CLI::Range(0.0, 10000.0));
+      ->check(finite_in(0.0, 10000.0));
   cmd->add_option("--policy-server-start-timeout", a->server_start_timeout_s,
                   "Seconds a started server may take to listen (default 120)")
-      ->check(CLI::Range(0.1, 86400.0));
+      ->check(finite_in(0.1, 86400.0));
   cmd->add_flag("--allow-remote", a->allow_remote,
                 "Allow a policy server address off the loopback interface (no authentication)");
   cmd->add_option("--shard", a->shard,
@@ -213,12 +257,14 @@ void add_eval_command(CLI::App& app) {
       ->required();
   rescore->add_option("--out,-o", std::get<2>(*r),
                       "Where to write (default: RUN/rescore-<scorer>)");
-  rescore->add_option("--jobs,-j", std::get<3>(*r), "Threads (default: one per core)");
+  rescore->add_option("--jobs,-j", std::get<3>(*r), "Threads (default 0: one per core)")
+      ->check(whole_in(0, kMaxJobs));
   rescore->add_option("--progress", std::get<4>(*r), "auto, bar, lines, none");
   rescore->callback([r] {
     const auto& [run, scorer, out, jobs, progress] = *r;
     const scoring::ScoringMode mode = parse_mode(scorer, /*allow_scorer_only=*/true);
     const std::string out_dir = out.empty() ? run + "/rescore-" + scorer : out;
+    check_rescore(run, out_dir);
     const policy::EvaluationResult result =
         policy::rescore_run(run, mode, out_dir, jobs, parse_progress(progress));
     std::cout << result.table << "written to: " << out_dir << "\n";

@@ -3,7 +3,6 @@
 // submission (default: the human trajectory). Anyone can then score the scene with NAVSIM's own
 // Python next to `s2sim score --case`.
 
-#include <iostream>
 #include <memory>
 #include <string>
 
@@ -17,6 +16,7 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
+#include "standard_output.h"
 #include "split_store.h"
 
 namespace s2sim::app {
@@ -37,8 +37,10 @@ void export_case(const ExportCaseOptions& o) {
     throw InputError("--scorer: unknown scorer '" + o.scorer +
                      "' (navsim-v1, navsim-v2, navsim-v2-scorer-only)");
   }
-  const scenarios::SceneStore store =
-      scenarios::SceneStore::open(split_store_path(o.split, o.data_dir));
+  const std::string store_path = split_store_path(o.split, o.data_dir);
+  sim::refuse_output_over_input("--output", o.output, "split store", store_path);
+  sim::refuse_output_over_input("--output", o.output, "--trajectory", o.trajectory);
+  const scenarios::SceneStore store = scenarios::SceneStore::open(store_path);
   const scenarios::Scene scene = store.load(o.token);
   scoring::SceneMaps maps;
   const scoring::ScorerVersion version = scoring::scorer_version(*mode);
@@ -52,7 +54,7 @@ void export_case(const ExportCaseOptions& o) {
                                .dump(1) +
                            "\n";
   if (o.output.empty()) {
-    std::cout << text;
+    write_standard_output(text);
   } else {
     sim::write_file_atomically(o.output, text);
   }

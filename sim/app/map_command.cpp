@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -18,6 +20,7 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
+#include "option_checks.h"
 
 namespace s2sim::app {
 namespace {
@@ -54,6 +57,16 @@ maps::Point2 parse_point(const std::string& text, const char* option) {
     throw InputError(std::string(option) + ": expected x,y in metres, got \"" + text + "\"");
   }
   return {x, y};
+}
+
+// OpenCV picks the encoder by the extension and throws a raw cv::Exception for anything else.
+void check_image_extension(const std::string& out) {
+  std::string ext = std::filesystem::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg") {
+    throw InputError("--out " + out + ": unknown image format, use .png or .jpg");
+  }
 }
 
 void print_info(const maps::LoadedMap& loaded) {
@@ -195,10 +208,16 @@ void add_map_command(CLI::App& app) {
   auto query_args = std::make_shared<QueryArgs>();
   CLI::App* query = map->add_subcommand("query", "Which layers and lanes contain a point");
   add_map_arguments(query, query_args->map);
-  query->add_option("x", query_args->x, "x in metres (map frame)")->required();
-  query->add_option("y", query_args->y, "y in metres (map frame)")->required();
-  query->add_option("--heading", query_args->heading,
-                    "Heading in radians (CCW from +x) for lane heading errors");
+  query->add_option("x", query_args->x, "x in metres (map frame)")
+      ->required()
+      ->check(finite_in(-1e9, 1e9));
+  query->add_option("y", query_args->y, "y in metres (map frame)")
+      ->required()
+      ->check(finite_in(-1e9, 1e9));
+  query
+      ->add_option("--heading", query_args->heading,
+                   "Heading in radians (CCW from +x) for lane heading errors")
+      ->check(finite_in(-1e3, 1e3));
   query->callback([query_args] {
     const maps::LoadedMap loaded = load(query_args->map);
     print_query(loaded.map, {query_args->x, query_args->y}, query_args->heading);
@@ -220,6 +239,7 @@ void add_map_command(CLI::App& app) {
   render->add_option("--pixels", render_args->pixels, "Side of the picture in pixels")
       ->check(CLI::Range(64, 16384));
   render->callback([render_args] {
+    check_image_extension(render_args->out);
     maps::RenderOptions o;
     if (!render_args->center.empty()) o.center = parse_point(render_args->center, "--center");
     if (render_args->size) {
@@ -244,8 +264,9 @@ void add_map_command(CLI::App& app) {
       "check", "Drivable-area coverage: a Pacifica box every metre along every lane");
   add_map_arguments(check, check_args->map);
   check->add_option("--step", check_args->step, "Spacing of the boxes along a lane (m)")
-      ->check(CLI::Range(0.05, 100.0));
-  check->add_option("--worst", check_args->worst, "How many of the worst places to list");
+      ->check(finite_in(0.05, 100.0));
+  check->add_option("--worst", check_args->worst, "How many of the worst places to list")
+      ->check(whole_in(0, 1000000));
   check->callback([check_args] {
     const maps::LoadedMap loaded = load(check_args->map);
     maps::CoverageOptions o;

@@ -25,6 +25,8 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
+#include "option_checks.h"
+#include "standard_output.h"
 #include "split_store.h"
 
 namespace s2sim::app {
@@ -250,10 +252,11 @@ void show(const StoreArgs& a, const std::string& token) {
 }
 
 void export_json(const StoreArgs& a, const std::string& token, const std::string& out) {
+  if (out != "-") sim::refuse_output_over_input("--output", out, "split store", store_path(a));
   const sc::SceneStore store = sc::SceneStore::open(store_path(a));
   const std::string text = sc::scene_to_json_text(store.load(token));
   if (out.empty() || out == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    write_standard_output(text);
   } else {
     sim::write_file_atomically(out, text);
   }
@@ -278,7 +281,8 @@ void add_scenes_command(CLI::App& app) {
                                                                                    false, false);
   CLI::App* g = scenes->add_subcommand("generate", "Generate a split from SUMO traffic");
   g->add_option("--split", std::get<0>(*gen), "Split name or .yaml definition")->required();
-  g->add_option("--jobs,-j", std::get<1>(*gen), "Worker processes (default: one per core)");
+  g->add_option("--jobs,-j", std::get<1>(*gen), "Worker processes (default 0: one per core)")
+      ->check(whole_in(0, 4096));
   g->add_option("--out", std::get<2>(*gen),
                 "Output directory (default: scenarios/data in the source tree)");
   g->add_flag("--quiet,-q", std::get<3>(*gen), "No progress line");

@@ -28,6 +28,7 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
+#include "standard_output.h"
 #include "split_store.h"
 
 namespace s2sim::app {
@@ -212,7 +213,7 @@ struct ScoreOptions {
 void write_output(const ScoreOptions& options, const nlohmann::ordered_json& output) {
   const std::string text = output.dump(2) + "\n";
   if (options.output.empty()) {
-    std::cout << text;
+    write_standard_output(text);
   } else {
     sim::write_file_atomically(options.output, text);
   }
@@ -239,6 +240,12 @@ void score_stored_scene(const ScoreOptions& options, Mode mode) {
 
 void run_score(const ScoreOptions& options) {
   const Mode mode = parse_mode(options.scorer);
+  sim::refuse_output_over_input("--output", options.output, "--case", options.case_path);
+  sim::refuse_output_over_input("--output", options.output, "--trajectory", options.trajectory);
+  if (!options.split.empty()) {
+    sim::refuse_output_over_input("--output", options.output, "--split",
+                                  split_store_path(options.split, options.data_dir));
+  }
   if (!options.split.empty()) {
     if (!options.case_path.empty()) throw InputError("score: give --case or --split, not both");
     score_stored_scene(options, mode);

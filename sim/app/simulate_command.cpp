@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -23,6 +22,7 @@
 #include <s2sim/sim/trajectory_interpolation.h>
 
 #include "commands.h"
+#include "standard_output.h"
 
 namespace s2sim::app {
 namespace {
@@ -196,6 +196,7 @@ std::string run_case(const SimulateCase& c) {
 }
 
 void run_simulate(const std::string& input_path, const std::string& output_path) {
+  sim::refuse_output_over_input("--output", output_path, "--input", input_path);
   const json input = ji::parse_file(input_path);
   // Everything is parsed and simulated before anything is written, so a bad case leaves no
   // output file behind.
@@ -219,7 +220,7 @@ void run_simulate(const std::string& input_path, const std::string& output_path)
     throw InputError(input_path + ": " + e.what());
   }
   if (output_path.empty()) {
-    std::cout << text;
+    write_standard_output(text);
   } else {
     sim::write_file_atomically(output_path, text);
   }

@@ -14,7 +14,17 @@ std::string split_store_path(const std::string& split, const std::string& data_d
   if (name.find('/') != std::string::npos) {
     throw InputError(split + ": not a split name, .sqlite store or .yaml definition");
   }
-  return scenarios::default_store_file(name, data_dir);
+  const std::string store = scenarios::default_store_file(name, data_dir);
+  // A folder that cannot be searched (permissions, a link loop) would otherwise surface as a raw
+  // std::filesystem_error from whatever looks at the store first.
+  std::error_code ec;
+  if (!std::filesystem::exists(store, ec) && ec) {
+    const std::string folder =
+        data_dir.empty() ? std::filesystem::path(store).parent_path().string() : data_dir;
+    throw InputError((data_dir.empty() ? "" : "--data ") + folder + ": cannot read the folder (" +
+                     ec.message() + ")");
+  }
+  return store;
 }
 
 }  // namespace s2sim::app

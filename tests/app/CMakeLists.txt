@@ -71,3 +71,12 @@ s2sim_test(test_app_run_folder_safety
 target_compile_definitions(test_app_run_folder_safety PRIVATE
   S2SIM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
 add_dependencies(test_app_run_folder_safety s2sim crashing_policy)
+
+# Bad input and safety of the CLI: -o on devices and links, a full stdout, option ranges,
+# rescore's checks, raw library errors as exit 2.
+s2sim_test(test_app_cli_safety
+  SOURCES
+    cli_safety_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS e2e)
+add_dependencies(test_app_cli_safety s2sim)
