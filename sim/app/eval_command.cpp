@@ -37,6 +37,7 @@ struct EvalArgs {
   std::string scorer = "navsim-v1";
   int jobs = 0;
   std::string out;
+  bool out_given = false;  // `--out ''` is refused, not taken as "the default folder"
   bool resume = false;
   std::string scenes;
   std::size_t limit = 0;
@@ -47,7 +48,6 @@ struct EvalArgs {
   std::string rig = "nuplan";
   bool distortion = false;
   std::string policy_server;
-  bool out_given = false;  // `--out ''` is refused, not taken as "the default folder"
   bool isolate = false;
   int policy_restarts = 3;
   double batch_wait_ms = 2.0;
@@ -109,7 +109,12 @@ std::string default_run_dir(const EvalArgs& a) {
   if (const auto slash = split.find_last_of('/'); slash != std::string::npos) {
     split = split.substr(slash + 1);
   }
-  return "results/" + std::string(stamp) + "-" + split + "-" + policy + "-" + a.scorer;
+  // Shards started in the same second must not share a folder.
+  std::string shard = a.shard;
+  if (const auto slash = shard.find('/'); slash != std::string::npos) {
+    shard = "-shard" + shard.substr(0, slash) + "of" + shard.substr(slash + 1);
+  }
+  return "results/" + std::string(stamp) + "-" + split + "-" + policy + "-" + a.scorer + shard;
 }
 
 void run_eval(const EvalArgs& a) {

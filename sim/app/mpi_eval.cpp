@@ -67,8 +67,8 @@ void run_mpi_eval(policy::EvaluationOptions o) {
   if (status == 2) throw InputError(who + ": " + message);
   if (status == 1) throw std::runtime_error(who + ": " + message);
   if (worst != 0) {
-    throw InputError(who + ": another rank failed (its message is above); nothing merged, " +
-                     "rerun with --resume to finish the parts in " + out + "/parts");
+    throw InputError(who + ": another rank failed (its own message names it); nothing merged. " +
+                     "Finished parts in " + out + "/parts are kept: --resume continues them");
   }
   if (rank != 0) return;
 
@@ -77,7 +77,7 @@ void run_mpi_eval(policy::EvaluationOptions o) {
     parts.push_back((std::filesystem::path(out) / "parts" / std::to_string(r)).string());
   }
   const policy::EvaluationResult result = eval::merge_run_parts(parts, out);
-  std::cout << result.table << "run folder: " << out << " (merged from " << size << " ranks)\n";
+  std::cout << result.table << "run folder: " << out << " (merged from " << size << " MPI ranks)\n";
   const std::size_t invalid = result.summary["invalid"].get<std::size_t>();
   if (invalid > 0) {
     std::cout << invalid << " invalid scenes (reasons in " << out << "/summary.json)\n";

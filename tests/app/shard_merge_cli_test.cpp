@@ -299,7 +299,7 @@ TEST_F(ShardMergeCli, MpirunTwoRanksWriteTheUnshardedRun) {
       (*dir_ / "mpi.err").string();
   const int status = std::system(command.c_str());
   ASSERT_EQ(status, 0) << read_text(*dir_ / "mpi.out") << read_text(*dir_ / "mpi.err");
-  EXPECT_NE(read_text(*dir_ / "mpi.out").find("(merged from 2 ranks)"), std::string::npos);
+  EXPECT_NE(read_text(*dir_ / "mpi.out").find("(merged from 2 MPI ranks)"), std::string::npos);
   expect_same_run(folder("mpi-single"), folder("mpi"));
   EXPECT_EQ(read_json(folder("mpi") / "parts" / "1" / "manifest.json")["shard"]["index"], 1);
   EXPECT_EQ(score_rows(folder("mpi") / "parts" / "0") + score_rows(folder("mpi") / "parts" / "1"),
