@@ -342,4 +342,16 @@ TEST_F(RunFolderSafety, APluginExitingInPlanIsNoSuccessAndResumeWithIsolateCompl
   EXPECT_TRUE(named);
 }
 
+TEST_F(RunFolderSafety, APluginExitingInCreateIsNoSuccessEither) {
+  const Result r =
+      eval(plugin("crashing_policy"), "exiting-create", "--policy-config mode=exit0_create");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_EQ(r.err,
+            "s2sim: a policy called exit(0) during the run (while the policy was being "
+            "made or loaded); the run in " +
+                (*dir_ / "exiting-create").string() +
+                " is incomplete: continue it with --resume, and add --isolate to run the "
+                "policy in its own process, where an exit or crash costs only its scene\n");
+}
+
 }  // namespace

@@ -1,7 +1,8 @@
 /* A test plugin for isolation: plans like a constant 4 m/s policy, and crashes the process on
  * the scene whose token its config names. Config lines: mode=abort|exit|exit0|segv (what crashing
- * means), token=T (the scene that crashes it), inputs=N (S2simPolicyInput bits to ask for),
- * thread_safe=0|1. Pose y values report the ABI v1 images it received (see plan()). */
+ * means; exit0_create: exit(0) in create, before any scene), token=T (the scene that crashes it),
+ * inputs=N (S2simPolicyInput bits to ask for), thread_safe=0|1. Pose y values report the ABI v1
+ * images it received (see plan()). */
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,6 +46,7 @@ static void* create(const char* config) {
   number[0] = '\0';
   read_value(config ? config : "", "thread_safe", number, sizeof number);
   p->thread_safe = number[0] == '1';
+  if (strcmp(p->mode, "exit0_create") == 0) exit(0);
   return p;
 }
 
