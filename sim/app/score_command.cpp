@@ -157,11 +157,13 @@ CaseResult score_case(const scoring::ScoringCase& sc, Mode mode, bool explain,
 
 std::vector<std::string> case_files_in(const std::filesystem::path& dir) {
   std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") {
-      files.push_back(entry.path().string());
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec) && it->path().extension() == ".json") {
+      files.push_back(it->path().string());
     }
   }
+  if (ec) throw InputError(dir.string() + ": cannot read the folder (" + ec.message() + ")");
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError(dir.string() + ": no .json scoring cases in this folder");
   return files;

@@ -108,7 +108,14 @@ void write_to_socket(const fs::path& target, std::string_view contents, const st
 void replace_atomically(const std::string& target, std::string_view contents, mode_t mode,
                         const std::string& path) {
   const fs::path target_path(target);
-  if (target_path.has_parent_path()) fs::create_directories(target_path.parent_path());
+  if (target_path.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target_path.parent_path(), ec);
+    if (ec) {
+      throw std::runtime_error(path + ": cannot create the folder " +
+                               target_path.parent_path().string() + ": " + ec.message());
+    }
+  }
   std::string tmp = target + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) fail(path, "cannot create a temporary file", errno);
