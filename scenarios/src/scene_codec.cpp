@@ -125,7 +125,11 @@ class Reader {
   }
   std::uint64_t count(const char* what) {
     const std::uint64_t n = varint();
-    if (n > kMaxCount) fail(std::string("implausible ") + what + " count " + std::to_string(n));
+    // Every element takes at least one byte: a count beyond the bytes left is damage, and it
+    // must fail before a resize allocates it (a 3 KB row asked for 120 MB of tracks).
+    if (n > kMaxCount || n > in_.size() - pos_) {
+      fail(std::string("implausible ") + what + " count " + std::to_string(n));
+    }
     return n;
   }
   std::string string() {

@@ -1,7 +1,10 @@
 # libFuzzer harnesses (docs/fuzzing.md); only configured with S2SIM_FUZZ=ON (clang).
 # Each target gets a ctest smoke run, label "fuzz": a fixed number of executions from its seed
 # corpus (tests/fuzz/<target>/), new inputs going to a scratch folder in the build tree so the
-# source corpus stays as committed. scripts/fuzz.sh runs the targets long.
+# source corpus stays as committed. RUNS keeps each smoke run near 10 s on a loaded 2-core CI
+# machine (most targets manage 100-400 executions/s there: loading libsumo and OpenCV under
+# ASan and exceptions through many shared objects cost more than the parsers). scripts/fuzz.sh
+# runs the targets long.
 
 add_custom_target(s2sim_fuzzers)
 
@@ -25,16 +28,16 @@ function(s2sim_fuzzer target)
   set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()
 
-s2sim_fuzzer(sumo_net RUNS 2000 LIBS s2sim_maps)
-s2sim_fuzzer(scene_json RUNS 20000 LIBS s2sim_scenarios)
-s2sim_fuzzer(scene_codec RUNS 20000 LIBS s2sim_scenarios)
-s2sim_fuzzer(scoring_case RUNS 2000 LIBS s2sim_scoring)
-s2sim_fuzzer(trajectory_file RUNS 20000 LIBS s2sim_scoring nlohmann_json::nlohmann_json)
-s2sim_fuzzer(simulate RUNS 20000
+s2sim_fuzzer(sumo_net RUNS 1000 LIBS s2sim_maps)
+s2sim_fuzzer(scene_json RUNS 5000 LIBS s2sim_scenarios)
+s2sim_fuzzer(scene_codec RUNS 1000 LIBS s2sim_scenarios)
+s2sim_fuzzer(scoring_case RUNS 1000 LIBS s2sim_scoring)
+s2sim_fuzzer(trajectory_file RUNS 2000 LIBS s2sim_scoring nlohmann_json::nlohmann_json)
+s2sim_fuzzer(simulate RUNS 2000
   SOURCES ${CMAKE_SOURCE_DIR}/sim/app/simulate_command.cpp ${CMAKE_SOURCE_DIR}/sim/app/standard_output.cpp
   LIBS s2sim_scoring s2sim_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_simulate PRIVATE ${CMAKE_SOURCE_DIR}/sim/app)
-s2sim_fuzzer(split_yaml RUNS 20000 LIBS s2sim_scenarios)
-s2sim_fuzzer(camera_rig RUNS 20000 LIBS s2sim_sensors)
-s2sim_fuzzer(plugin_reply RUNS 20000 LIBS s2sim_policy s2sim_scoring)
+s2sim_fuzzer(split_yaml RUNS 2000 LIBS s2sim_scenarios)
+s2sim_fuzzer(camera_rig RUNS 2000 LIBS s2sim_sensors)
+s2sim_fuzzer(plugin_reply RUNS 2000 LIBS s2sim_policy s2sim_scoring)
 s2sim_fuzzer(remote_reply RUNS 20000 LIBS s2sim_policy)

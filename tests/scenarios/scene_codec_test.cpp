@@ -1,5 +1,7 @@
 #include <bit>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -89,6 +91,27 @@ TEST(SceneCodec, DamagedBytesAreInputErrorsNamingTheContext) {
   future[4] = 9;
   expect_error(future, "version 9");
   expect_error("", "unexpected end");
+}
+
+// Found by fuzz_scene_codec: a 3 KB row whose object count (37,346) is within kMaxCount
+// made decode_scene allocate 120 MB of tracks before failing; a count beyond the bytes left now
+// fails first.
+TEST(SceneCodec, CountBeyondTheRemainingBytesFailsBeforeAllocating) {
+  const std::string file =
+      std::string(S2SIM_SOURCE_DIR) + "/tests/fuzz/scene_codec/oom_object_count.bin";
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in) << file;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 2934u);
+  try {
+    decode_scene(bytes, "store.sqlite: scene f3408cebbfbf214c");
+    FAIL() << "decoded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("store.sqlite: scene f3408cebbfbf214c"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("implausible object count 37346"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SceneCodec, ValidateRejectsNonFiniteAndBadFields) {
