@@ -70,3 +70,9 @@ s2sim_test_plugin(crashing_policy SOURCES remote/crashing_plugin.c)
 if(TARGET test_policy_remote)
   add_dependencies(test_policy_remote crashing_policy)
 endif()
+
+# Which scenes each shard of a sharded run gets (policy/shard.h).
+s2sim_test(test_policy_shard
+  SOURCES
+    shard_test.cpp
+  LIBS s2sim_policy)
