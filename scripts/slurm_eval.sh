@@ -52,14 +52,24 @@ q_s2sim=$(printf '%q' "$s2sim")
 q_parts=$(printf '%q' "$out/parts")
 q_eval=$(printf '%q ' "$@")
 
-# Task i: shard i/N into parts/i, resuming the part a previous attempt left.
-task='i=$SLURM_ARRAY_TASK_ID; part='"$q_parts"'/$i; resume=; '
-task+='if [ -f "$part/manifest.json" ]; then resume=--resume; fi; '
-task+="exec $q_s2sim eval $q_eval--shard \$i/$shards --out \"\$part\" \$resume"
-
-merge="exec $q_s2sim merge"
+# The two job scripts, kept in the logs folder so a failed task can be resubmitted by hand.
+jobs_dir="$out/parts/logs"
+cat > "$jobs_dir/task.sh" <<TASK
+#!/bin/bash
+# Array task i of $shards: shard i/$shards into parts/i, resuming what an earlier attempt left.
+set -e
+i=\$SLURM_ARRAY_TASK_ID
+part=$q_parts/\$i
+resume=
+if [ -f "\$part/manifest.json" ]; then resume=--resume; fi
+exec $q_s2sim eval $q_eval--shard "\$i/$shards" --out "\$part" \$resume
+TASK
+merge="$q_s2sim merge"
 for ((i = 0; i < shards; ++i)); do merge+=" $q_parts/$i"; done
 merge+=" --out $(printf '%q' "$out")"
+printf '#!/bin/bash\n# Merges the %s parts once every array task succeeded.\nexec %s\n' \
+  "$shards" "$merge" > "$jobs_dir/merge.sh"
+chmod +x "$jobs_dir/task.sh" "$jobs_dir/merge.sh"
 
 run_sbatch() {
   if [[ $dry_run -eq 1 ]]; then
@@ -72,13 +82,14 @@ run_sbatch() {
 }
 
 array_job=$(run_sbatch --job-name=s2sim-eval --array="0-$((shards - 1))" \
-  --output="$out/parts/logs/eval-%a.out" --wrap "$task")
+  --output="$jobs_dir/eval-%a.out" "$jobs_dir/task.sh")
 array_job="${array_job%%;*}"
 merge_job=$(run_sbatch --job-name=s2sim-merge --dependency="afterok:$array_job" \
-  --output="$out/parts/logs/merge.out" --wrap "$merge")
+  --output="$jobs_dir/merge.out" "$jobs_dir/merge.sh")
 merge_job="${merge_job%%;*}"
 
 echo "submitted: eval array $array_job ($shards tasks), merge $merge_job (after all succeed)"
-echo "logs: $out/parts/logs/"
-echo "a failed task i: resubmit it with sbatch --array=i (it resumes), then merge by hand:"
-echo "  ${merge#exec }"
+echo "logs: $jobs_dir/"
+echo "a failed task I: resubmit it (its part resumes), then merge:"
+echo "  sbatch $sbatch_args --array=I --output=$jobs_dir/eval-%a.out $jobs_dir/task.sh"
+echo "  sbatch $sbatch_args --output=$jobs_dir/merge.out $jobs_dir/merge.sh"

@@ -314,22 +314,18 @@ TEST_F(ShardMergeCli, SlurmScriptRunsTheArrayAndTheMerge) {
   fs::create_directories(bin);
   std::ofstream(bin / "sbatch")
       << "#!/bin/sh\n"
-         "array= wrap= output=\n"
-         "while [ $# -gt 0 ]; do case \"$1\" in\n"
-         "  --array=*) array=${1#--array=} ;; --output=*) output=${1#--output=} ;;\n"
-         "  --wrap) wrap=$2; shift ;; esac; shift; done\n"
-         "echo \"$wrap\" >> " +
-             (bin / "wraps.txt").string() +
-             "\n"
-             "if [ -n \"$array\" ]; then\n"
-             "  i=0; last=${array#0-}\n"
-             "  while [ $i -le $last ]; do\n"
-             "    SLURM_ARRAY_TASK_ID=$i sh -c \"$wrap\" > \"$(echo \"$output\" | sed "
-             "\"s/%a/$i/\")\" 2>&1 "
-             "|| exit 1\n"
-             "    i=$((i + 1)); done\n"
-             "else sh -c \"$wrap\" > \"$output\" 2>&1 || exit 1; fi\n"
-             "echo 4242\n";
+         "array= output= script=\n"
+         "for a in \"$@\"; do case \"$a\" in\n"
+         "  --array=*) array=${a#--array=} ;; --output=*) output=${a#--output=} ;;\n"
+         "  --*) ;; *) script=$a ;; esac; done\n"
+         "if [ -n \"$array\" ]; then\n"
+         "  i=0; last=${array#0-}\n"
+         "  while [ $i -le $last ]; do\n"
+         "    SLURM_ARRAY_TASK_ID=$i \"$script\" > \"$(echo \"$output\" | sed \"s/%a/$i/\")\" 2>&1 "
+         "|| exit 1\n"
+         "    i=$((i + 1)); done\n"
+         "else \"$script\" > \"$output\" 2>&1 || exit 1; fi\n"
+         "echo 4242\n";
   fs::permissions(bin / "sbatch", fs::perms::owner_all);
   ASSERT_EQ(eval("slurm-single", "--limit 5").exit_code, 0);
   const fs::path out = *dir_ / "slurm";
@@ -346,8 +342,8 @@ TEST_F(ShardMergeCli, SlurmScriptRunsTheArrayAndTheMerge) {
   expect_same_run(folder("slurm-single"), out);
   EXPECT_EQ(read_json(out / "parts" / "1" / "manifest.json")["shard"]["count"], 2);
   // A resubmitted task resumes its part instead of refusing the existing folder.
-  const std::string rerun = "env " + environment() + " SLURM_ARRAY_TASK_ID=1 sh -c \"$(head -1 " +
-                            (bin / "wraps.txt").string() + ")\" >/dev/null 2>&1";
+  const std::string rerun = "env " + environment() + " SLURM_ARRAY_TASK_ID=1 " +
+                            (out / "parts" / "logs" / "task.sh").string() + " >/dev/null 2>&1";
   EXPECT_EQ(std::system(rerun.c_str()), 0);
   EXPECT_NE(read_text(out / "parts" / "1" / "run.log").find("resuming"), std::string::npos);
 }
