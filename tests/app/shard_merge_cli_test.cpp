@@ -1,8 +1,8 @@
 // `s2sim eval --shard I/N` + `s2sim merge`, and `mpirun -np 2 s2sim eval --mpi`: the merged run
 // folder holds the bytes of the unsharded run (scores.csv, trajectories.json, summary.json but
 // its timing, manifest.json but its "run" part), also for navsim-v2 whose extended comfort pairs
-// consecutive scenes; merge refuses parts of other runs and repeated or missing shards, naming
-// the part folder.
+// consecutive scenes, and with the parts' aux/ files; merge refuses parts of other runs and
+// repeated or missing shards, naming the part folder; scripts/slurm_eval.sh with a stand-in sbatch.
 
 #include <cstdlib>
 #include <filesystem>
@@ -304,6 +304,36 @@ TEST_F(ShardMergeCli, MpirunTwoRanksWriteTheUnshardedRun) {
   EXPECT_EQ(read_json(folder("mpi") / "parts" / "1" / "manifest.json")["shard"]["index"], 1);
   EXPECT_EQ(score_rows(folder("mpi") / "parts" / "0") + score_rows(folder("mpi") / "parts" / "1"),
             5u);
+}
+
+// A remote Python policy's auxiliary outputs (aux/<token>.json, the BEV PNG) of every part
+// reach the merged folder.
+TEST_F(ShardMergeCli, AuxiliaryOutputsOfThePartsAreMerged) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const std::string server =
+      "--policy remote --policy-server 'env PYTHONPATH=" + std::string(S2SIM_SOURCE_DIR) +
+      "/python:" + std::string(S2SIM_SOURCE_DIR) + "/tests/app " + S2SIM_PYTHON +
+      " -m s2sim.serve remote_test_agents:AuxAgent --once'";
+  std::string parts;
+  for (const char* s : {"0", "1"}) {
+    const std::string name = std::string("aux-") + s;
+    const Result r = run("eval --split " + store() + " " + server +
+                         " --limit 4 --jobs 2 --progress none --shard " + s + "/2 --out " +
+                         folder(name).string());
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    parts += " " + folder(name).string();
+  }
+  const Result merged = run("merge" + parts + " --out " + folder("aux-merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.out << merged.err;
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(folder("aux-merged") / "aux")) {
+    const fs::path name = entry.path().filename();
+    const fs::path from =
+        fs::exists(folder("aux-0") / "aux" / name) ? folder("aux-0") : folder("aux-1");
+    EXPECT_EQ(read_text(entry.path()), read_text(from / "aux" / name)) << name;
+    ++files;
+  }
+  EXPECT_EQ(files, 8u);  // 4 scenes, a JSON and a PNG each
 }
 
 // scripts/slurm_eval.sh with a stand-in `sbatch` that runs each job at once, array tasks one
