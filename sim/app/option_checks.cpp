@@ -67,7 +67,7 @@ CLI::Validator unsigned_64() {
         }
         return "";
       },
-      "UINT64", "unsigned_64");
+      "in [0, 2^64-1]", "unsigned_64");
 }
 
 CLI::Validator printable_text() {
@@ -84,7 +84,7 @@ CLI::Validator printable_text() {
         }
         return "";
       },
-      "TEXT", "printable_text");
+      "PRINTABLE", "printable_text");
 }
 
 ParsedSampling parse_trajectory_sampling(const std::string& text, int max_poses,
