@@ -324,7 +324,8 @@ Scene scene_from_json_text(std::string_view text, const std::string& context) {
   json j;
   try {
     j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double range ("1e400").
     throw InputError(context + ": invalid JSON: " + e.what());
   }
   try {

@@ -41,6 +41,10 @@ class YamlReader {
                   std::initializer_list<const char*> allowed) const {
     if (!map.IsMap()) fail(map, path.empty() ? "(top level)" : path, "expected a mapping");
     for (const auto& item : map) {
+      // A YAML key may itself be a list or mapping ("? [a]: 1"); ours are names.
+      if (!item.first.IsScalar()) {
+        fail(item.first, path.empty() ? "(top level)" : path, "a key must be a plain name");
+      }
       const std::string key = item.first.as<std::string>();
       bool known = false;
       for (const char* a : allowed) known = known || key == a;

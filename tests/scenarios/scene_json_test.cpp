@@ -69,6 +69,13 @@ TEST(SceneJson, BadInputNamesTheFileAndField) {
   std::string literal = good;
   literal.replace(literal.find("\"ego\": [\n    [") + 14, 0, "NaN, ");
   EXPECT_NE(error_of(literal).find("edited.json: invalid JSON"), std::string::npos);
+  // Found by fuzz_scene_json: a number beyond double range escaped as nlohmann's out_of_range.
+  std::string overflow = good;
+  overflow.replace(overflow.find("\"version\": ") + 11, 1, "4e677");
+  EXPECT_NE(error_of(overflow).find("edited.json: invalid JSON: "), std::string::npos)
+      << error_of(overflow);
+  EXPECT_NE(error_of(overflow).find("number overflow parsing '4e677'"), std::string::npos)
+      << error_of(overflow);
 
   auto short_ego = j;
   short_ego["ego"].erase(0);

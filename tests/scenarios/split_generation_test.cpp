@@ -119,6 +119,11 @@ TEST(SplitDefinition, BadDefinitionsNameFileLineAndKey) {
   EXPECT_NE(unknown_map.find("bad.yaml:4: logs[0].map: unknown map \"atlantis\""),
             std::string::npos)
       << unknown_map;
+  // Found by fuzz_split_yaml: a complex key ("? name: x") escaped as yaml-cpp's bad conversion.
+  const std::string complex_key = definition_error("? name: x\ntarget_scenes: 5\nlogs: []\n");
+  EXPECT_NE(complex_key.find("bad.yaml:1: (top level): a key must be a plain name"),
+            std::string::npos)
+      << complex_key;
   const std::string demand_key = definition_error(
       "name: x\ntarget_scenes: 5\nlogs:\n  - map: grid3\n    seeds: [1]\n    duration_s: 60\n"
       "    demand: {cars: 3}\n");
