@@ -59,7 +59,10 @@ fi
 run_one() {
   local t="$1"
   mkdir -p "$dir/corpus/$t" "$dir/fuzz/artifacts/$t" "$dir/fuzz/logs"
-  if "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+  # -malloc_limit_mb: one allocation of 256 MB from a small input is a finding in itself; under
+  # the 2 GB default such amplification only shows as a low exec/s (the scene codec's 120 MB of
+  # tracks from a 3 KB row was found by a corpus replay with -malloc_limit_mb=64).
+  if "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=256 \
     -print_final_stats=1 -artifact_prefix="$dir/fuzz/artifacts/$t/" \
     "$dir/corpus/$t" "tests/fuzz/$t" >"$dir/fuzz/logs/$t.log" 2>&1; then
     status=ok
