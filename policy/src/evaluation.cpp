@@ -449,7 +449,8 @@ SceneMapTable load_maps(scoring::SceneMaps& maps,
       table.loaded.emplace(s.map_name, &maps.get(s.map_name));
     } catch (const InputError& e) {
       table.errors.emplace(s.map_name, e.what());
-      if (log) log->warn("map {} cannot be loaded, its scenes are invalid: {}", s.map_name, e.what());
+      if (log)
+        log->warn("map {} cannot be loaded, its scenes are invalid: {}", s.map_name, e.what());
     }
   }
   return table;

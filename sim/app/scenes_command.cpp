@@ -26,8 +26,8 @@
 
 #include "commands.h"
 #include "option_checks.h"
-#include "standard_output.h"
 #include "split_store.h"
+#include "standard_output.h"
 
 namespace s2sim::app {
 namespace {
@@ -278,7 +278,7 @@ void add_scenes_command(CLI::App& app) {
   scenes->require_subcommand(1);
 
   auto gen = std::make_shared<std::tuple<std::string, int, std::string, bool, bool>>("", 0, "",
-                                                                                   false, false);
+                                                                                     false, false);
   CLI::App* g = scenes->add_subcommand("generate", "Generate a split from SUMO traffic");
   g->add_option("--split", std::get<0>(*gen), "Split name or .yaml definition")->required();
   g->add_option("--jobs,-j", std::get<1>(*gen), "Worker processes (default 0: one per core)")

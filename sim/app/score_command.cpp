@@ -28,8 +28,8 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
-#include "standard_output.h"
 #include "split_store.h"
+#include "standard_output.h"
 
 namespace s2sim::app {
 namespace {

@@ -36,7 +36,7 @@ struct EvaluationOptions {
   // Only this shard of the selection (`--shard I/N`, policy/shard.h); the run folder is then one
   // part for `s2sim merge`. A shard may hold no scenes.
   Shard shard = {};
-  double plan_timeout_s = 60.0;     // <= 0: no watchdog
+  double plan_timeout_s = 60.0;  // <= 0: no watchdog
   TrajectorySampling sampling;
   std::uint64_t seed = 0;  // recorded in the manifest; the evaluation itself draws no randomness
   // Sensors, used only when the policy asks for cameras or LiDAR: the camera rig (a bundled name
