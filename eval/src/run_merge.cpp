@@ -13,6 +13,7 @@
 #include <s2sim/eval/run_folder.h>
 #include <s2sim/policy/shard.h>
 #include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scoring/aggregation.h>
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/json_input.h>
@@ -166,24 +167,7 @@ std::vector<scenarios::SceneSummary> selected_scenes(const scenarios::SceneStore
 
 // Writes `value` into the SubScores field that a scores.csv column holds.
 void set_column(scoring::SubScores& s, std::string_view column, double value) {
-  struct Field {
-    std::string_view name;
-    double scoring::SubScores::*member;
-  };
-  static constexpr Field kFields[] = {
-      {"no_at_fault_collisions", &scoring::SubScores::no_at_fault_collisions},
-      {"drivable_area_compliance", &scoring::SubScores::drivable_area_compliance},
-      {"driving_direction_compliance", &scoring::SubScores::driving_direction_compliance},
-      {"traffic_light_compliance", &scoring::SubScores::traffic_light_compliance},
-      {"ego_progress", &scoring::SubScores::ego_progress},
-      {"time_to_collision_within_bound", &scoring::SubScores::time_to_collision_within_bound},
-      {"comfort", &scoring::SubScores::comfort},
-      {"lane_keeping", &scoring::SubScores::lane_keeping},
-      {"history_comfort", &scoring::SubScores::history_comfort},
-      {"two_frame_extended_comfort", &scoring::SubScores::two_frame_extended_comfort},
-      {"score", &scoring::SubScores::score},
-  };
-  for (const Field& f : kFields) {
+  for (const auto& f : scoring::sub_score_fields()) {
     if (f.name == column) {
       s.*f.member = value;
       return;

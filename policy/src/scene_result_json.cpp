@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <s2sim/scoring/aggregation.h>
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/json_input.h>
 
@@ -9,27 +10,6 @@ namespace s2sim::policy {
 namespace {
 
 namespace ji = json_input;
-
-// The SubScores fields, in a fixed order.
-struct ScoreField {
-  const char* name;
-  double scoring::SubScores::*member;
-};
-constexpr ScoreField kScoreFields[] = {
-    {"no_at_fault_collisions", &scoring::SubScores::no_at_fault_collisions},
-    {"drivable_area_compliance", &scoring::SubScores::drivable_area_compliance},
-    {"driving_direction_compliance", &scoring::SubScores::driving_direction_compliance},
-    {"traffic_light_compliance", &scoring::SubScores::traffic_light_compliance},
-    {"ego_progress", &scoring::SubScores::ego_progress},
-    {"time_to_collision_within_bound", &scoring::SubScores::time_to_collision_within_bound},
-    {"comfort", &scoring::SubScores::comfort},
-    {"lane_keeping", &scoring::SubScores::lane_keeping},
-    {"history_comfort", &scoring::SubScores::history_comfort},
-    {"two_frame_extended_comfort", &scoring::SubScores::two_frame_extended_comfort},
-    {"multiplicative_product", &scoring::SubScores::multiplicative_product},
-    {"score", &scoring::SubScores::score},
-    {"progress_raw_m", &scoring::SubScores::progress_raw_m},
-};
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -49,7 +29,9 @@ nlohmann::ordered_json scene_result_json(const SceneResult& r) {
   j["poses"] = std::move(poses);
   if (r.valid) {
     nlohmann::ordered_json scores;
-    for (const ScoreField& f : kScoreFields) scores[f.name] = number_or_null(r.scores.*f.member);
+    for (const auto& f : scoring::sub_score_fields()) {
+      scores[std::string(f.name)] = number_or_null(r.scores.*f.member);
+    }
     j["scores"] = std::move(scores);
     j["human_filtered"] = r.human_filtered;
   }
@@ -73,9 +55,10 @@ SceneResult parse_scene_result(const nlohmann::json& j, const std::string& sourc
   if (r.valid) {
     const std::string sp = source + ".scores";
     const nlohmann::json& scores = ji::field(j, "scores", source);
-    for (const ScoreField& f : kScoreFields) {
+    for (const auto& f : scoring::sub_score_fields()) {
       const nlohmann::json& v = ji::field(scores, f.name, sp);
-      r.scores.*f.member = v.is_null() ? std::nan("") : ji::finite_number(v, sp + "." + f.name);
+      r.scores.*f.member =
+          v.is_null() ? std::nan("") : ji::finite_number(v, sp + "." + std::string(f.name));
     }
     for (const auto& name :
          ji::array_value(ji::field(j, "human_filtered", source), source + ".human_filtered")) {

@@ -104,6 +104,25 @@ void recompute_score(ScorerVersion version, SubScores& s) {
   s.score = s.multiplicative_product * weighted;
 }
 
+std::span<const SubScoreField> sub_score_fields() {
+  static constexpr SubScoreField kFields[] = {
+      {"no_at_fault_collisions", &SubScores::no_at_fault_collisions},
+      {"drivable_area_compliance", &SubScores::drivable_area_compliance},
+      {"driving_direction_compliance", &SubScores::driving_direction_compliance},
+      {"traffic_light_compliance", &SubScores::traffic_light_compliance},
+      {"ego_progress", &SubScores::ego_progress},
+      {"time_to_collision_within_bound", &SubScores::time_to_collision_within_bound},
+      {"comfort", &SubScores::comfort},
+      {"lane_keeping", &SubScores::lane_keeping},
+      {"history_comfort", &SubScores::history_comfort},
+      {"two_frame_extended_comfort", &SubScores::two_frame_extended_comfort},
+      {"multiplicative_product", &SubScores::multiplicative_product},
+      {"score", &SubScores::score},
+      {"progress_raw_m", &SubScores::progress_raw_m},
+  };
+  return kFields;
+}
+
 std::vector<std::string_view> apply_human_filter(SubScores& agent, const SubScores& human) {
   std::vector<std::string_view> filtered;
   const auto filter = [&](double SubScores::*field, std::string_view name) {

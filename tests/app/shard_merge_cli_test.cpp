@@ -287,11 +287,14 @@ TEST_F(ShardMergeCli, MpirunTwoRanksWriteTheUnshardedRun) {
   }
   ASSERT_EQ(eval("mpi-single", "--limit 5").exit_code, 0);
   // Root needs OpenMPI's consent; two ranks on a machine with fewer free cores need
-  // --oversubscribe.
+  // --oversubscribe. Under ASan the ranks skip the leak check: OpenMPI's components leak at
+  // MPI_Finalize and are unloaded before LeakSanitizer runs, so their reports cannot even be
+  // attributed (the merge itself is leak-checked by the other tests of this suite).
   const std::string command =
       environment() +
       " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
       "OMPI_MCA_rmaps_base_oversubscribe=1"
+      " ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\""
       " mpirun -np 2 " +
       s2sim::cli_test::s2sim_binary() + " eval --mpi --split " + store() +
       " --policy constant_velocity --limit 5 --jobs 1 --progress none --out " +

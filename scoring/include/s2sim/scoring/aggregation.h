@@ -45,6 +45,14 @@ struct SubScores {
   double progress_raw_m = 0.0;
 };
 
+// A SubScores field with its column name in NAVSIM's result table (and s2sim's scores.csv and
+// scene JSON); sub_score_fields() lists every field once, in SubScores' order.
+struct SubScoreField {
+  std::string_view name;
+  double SubScores::*member;
+};
+std::span<const SubScoreField> sub_score_fields();
+
 // NC * DAC (v1) or NC * DAC * TLC * DDC (v2), in NAVSIM's row order.
 double multiplicative_product(ScorerVersion version, const ProposalMetrics& m);
 
