@@ -1,13 +1,14 @@
 // A plugin's plan (what S2simTrajectory carries back from plan()), checked by plan_problem and,
 // when it passes, scored on a fixed scoring case as the evaluation runner does. Input: uint32
-// num_poses (at most the 80-pose buffer, as plugin_policy.cpp enforces), double interval_s, then
-// x, y, heading doubles per pose (missing bytes read as 0).
+// num_poses (at most the buffer s2sim hands a plugin, kPluginTrajectoryCapacity), double
+// interval_s, then x, y, heading doubles per pose (missing bytes read as 0).
 
 #include <algorithm>
 #include <cstring>
 #include <memory>
 
 #include <s2sim/policy/plan_validation.h>
+#include <s2sim/policy/plugin_policy.h>
 #include <s2sim/scoring/scene_scorer.h>
 #include <s2sim/scoring/scoring_case.h>
 
@@ -33,7 +34,7 @@ double read_double(const std::uint8_t* data, std::size_t size, std::size_t& offs
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  constexpr std::uint32_t kCapacity = 80;
+  constexpr auto kCapacity = static_cast<std::uint32_t>(s2sim::policy::kPluginTrajectoryCapacity);
   if (size < sizeof(std::uint32_t)) return 0;
   std::uint32_t num_poses = 0;
   std::memcpy(&num_poses, data, sizeof num_poses);
