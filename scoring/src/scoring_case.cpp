@@ -1,7 +1,6 @@
 #include "s2sim/scoring/scoring_case.h"
 
 #include <cmath>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "s2sim/sim/input_error.h"
@@ -90,9 +89,9 @@ DetectedObject box(const json& object, const std::string& path) {
 void read_map(const json& doc, ScoringContext& c) {
   const json& polygons =
       ji::array_value(ji::field(ji::field(doc, "map", ""), "polygons", "map"), "map.polygons");
-  // One map object may have several parts (polygons with the same id and type); an id of two
-  // types is a mistake.
-  std::unordered_map<std::string, maps::MapLayer> ids;
+  // Map objects are keyed by (layer, id), as nuPlan's map tables are: ids are unique only within
+  // a layer (SUMO names an edge and the junction that splits it alike, e.g. `a0_a1.-40`). Polygons
+  // with the same layer and id are the parts of one object.
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     const std::string path = at("map.polygons", i);
     maps::MapPolygon p;
@@ -114,11 +113,6 @@ void read_map(const json& doc, ScoringContext& c) {
       for (std::size_t h = 0; h < holes.size(); ++h) {
         p.holes.push_back(points(holes[h], at(path + ".holes", h), 3));
       }
-    }
-    const auto [it, inserted] = ids.try_emplace(p.id, p.layer);
-    if (!inserted && it->second != p.layer) {
-      throw InputError(path + ".id: polygon id '" + p.id + "' is also a " +
-                       std::string(maps::layer_name(it->second)));
     }
     c.map_polygons.push_back(std::move(p));
   }

@@ -12,6 +12,9 @@ s2sim_test(test_scoring
     scene_preparation_test.cpp
     scene_scorer_test.cpp
     scoring_case_io_test.cpp
+    scoring_case_layers_test.cpp
+    lane_baseline_test.cpp
+    pdm_corridor_test.cpp
     two_frame_comfort_test.cpp
   LIBS s2sim_scoring s2sim_maps s2sim_sim nlohmann_json::nlohmann_json)
 

@@ -90,8 +90,6 @@ TEST(ScoringCaseIo, BadInputNamesTheFileAndTheField) {
        "bad.json: red_lights[0].t_index: expected an integer in 0 .. 40"},
       {[](json& d) { d["ego_history"][3]["t"] = -0.5; },
        "bad.json: ego_history[3].t: times must increase"},
-      {[](json& d) { d["map"]["polygons"][1]["id"] = d["map"]["polygons"][0]["id"]; },
-       "bad.json: map.polygons[1].id: polygon id 'rb0' is also a roadblock"},
       {[](json& d) {
          d["map"]["polygons"][1]["holes"] = json::array({{{0, 0}, {1, 1}}});
        },
