@@ -79,8 +79,19 @@ def export(checkpoint: str, out: str, seed: int = 0) -> dict[str, Any]:
 
         model, sampling, ckpt = model_from_checkpoint(checkpoint)
         name, inputs = MODEL_NAME, ["ego_status"]
+    elif config["model"] == "transfuser":
+        from s2sim.models.transfuser.agent import model_from_checkpoint as transfuser_from_checkpoint
+        from s2sim.models.transfuser.model import TorchScriptTransfuser
+
+        transfuser, sampling, ckpt = transfuser_from_checkpoint(checkpoint)
+        model = TorchScriptTransfuser(transfuser)
+        size = transfuser.config.size
+        name = "transfuser" if size == "full" else f"transfuser-{size}"
+        inputs = ["transfuser_camera", "lidar_histogram", "ego_status"]
     else:
-        raise CheckpointError(f"{checkpoint}: no exporter for model '{config['model']}' (known: ego_status_mlp)")
+        raise CheckpointError(
+            f"{checkpoint}: no exporter for model '{config['model']}' (known: ego_status_mlp, transfuser)"
+        )
     model.eval()
     generator = torch.Generator().manual_seed(seed)
     example = tuple(torch.rand((1, *INPUT_SHAPES[n]), generator=generator) for n in inputs)
@@ -88,6 +99,9 @@ def export(checkpoint: str, out: str, seed: int = 0) -> dict[str, Any]:
         traced = torch.jit.freeze(torch.jit.trace(model, example))
         check = tuple(torch.rand((3, *INPUT_SHAPES[n]), generator=generator) * 10 - 5 for n in inputs)
         expected, got = model(*check), traced(*check)
+    # TransFuser returns (trajectory, agents, labels, BEV); the plugin reads the first element.
+    if isinstance(expected, tuple):
+        expected, got = expected[0], got[0]
     if got.shape != (3, sampling.num_poses, 3) or not torch.allclose(expected, got, atol=1e-6, rtol=1e-6, equal_nan=True):
         raise RuntimeError(f"{out}: the traced module disagrees with the eager model on a batch of 3")
     Path(out).parent.mkdir(parents=True, exist_ok=True)

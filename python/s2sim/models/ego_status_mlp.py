@@ -178,6 +178,38 @@ class EgoStatusMLPAgent(AbstractAgent):
         return results
 
 
+class TrainableEgoStatusMLP(EgoStatusMLP):
+    """The training contract (docs/models.md) on the same parameters and state-dict keys.
+
+    ``forward(batch)`` reads the sample format's ``ego_status`` and returns ``{"trajectory"}``; a
+    plain tensor still goes through ``EgoStatusMLP.forward`` (so tracing works unchanged).
+    ``loss`` is NAVSIM's: L1 between the predicted and the human's poses.
+    """
+
+    def forward(self, batch: Any) -> Any:  # type: ignore[override]
+        if isinstance(batch, torch.Tensor):
+            return super().forward(batch)
+        return {"trajectory": super().forward(batch["ego_status"])}
+
+    def loss(self, batch: dict[str, torch.Tensor], out: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        l1 = torch.nn.functional.l1_loss(out["trajectory"], batch["trajectory"].float())
+        return {"total": l1, "trajectory": l1}
+
+    def checkpoint_config(self) -> dict[str, Any]:
+        return self.config()
+
+
+def build_model(config: dict[str, Any]) -> TrainableEgoStatusMLP:
+    """A training config's model section: ``{"name": "ego_mlp", "hidden_layer_dim": 512, "num_poses": 8}``."""
+    values = dict(config)
+    values.pop("name", None)
+    hidden = int(values.pop("hidden_layer_dim", DEFAULT_HIDDEN_LAYER_DIM))
+    num_poses = int(values.pop("num_poses", 8))
+    if values:
+        raise ValueError(f"ego_mlp: unknown model key(s) {sorted(values)} (known: hidden_layer_dim, num_poses)")
+    return TrainableEgoStatusMLP(num_poses=num_poses, hidden_layer_dim=hidden)
+
+
 def init_checkpoint(out: str, seed: int = 0, num_poses: int = 8, interval_length: float = 0.5) -> Checkpoint:
     """Writes a RANDOMLY INITIALISED (untrained) checkpoint: for tests and demos only."""
     torch.manual_seed(seed)
