@@ -16,6 +16,7 @@ s2sim_library(scoring
     src/occupancy.cpp
     src/pdm_centerline.cpp
     src/pdm_closed.cpp
+    src/pdm_corridor.cpp
     src/pdm_path.cpp
     src/pdm_scorer.cpp
     src/polygon_area.cpp

@@ -7,33 +7,24 @@
 
 namespace s2sim::scoring {
 
-std::vector<sim::Pose2> discrete_baseline(const maps::Lane& lane, double spacing_m) {
-  const std::vector<sim::Point2>& shape = lane.centreline;
-  std::vector<sim::Pose2> out;
-  if (shape.empty()) return out;
-  // Segment headings; a vertex joining two segments gets their mean direction.
-  std::vector<double> segment(shape.size() > 1 ? shape.size() - 1 : 0);
-  for (std::size_t i = 0; i < segment.size(); ++i) {
-    segment[i] = maps::polyline_vertex_heading(shape, i);
+std::vector<double> forward_difference_headings(std::span<const sim::Point2> points) {
+  if (points.size() < 2) return std::vector<double>(points.size(), 0.0);
+  std::vector<double> heading(points.size());
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    // np.arctan2 of np.diff: a repeated point gives atan2(0, 0) = 0, as in nuPlan.
+    heading[i] = std::atan2(points[i + 1].y - points[i].y, points[i + 1].x - points[i].x);
   }
-  const auto vertex_heading = [&](std::size_t i) {
-    if (segment.empty()) return 0.0;
-    if (i == 0) return segment.front();
-    if (i >= segment.size()) return segment.back();
-    return std::atan2(std::sin(segment[i - 1]) + std::sin(segment[i]),
-                      std::cos(segment[i - 1]) + std::cos(segment[i]));
-  };
-  out.push_back({shape[0].x, shape[0].y, vertex_heading(0)});
-  for (std::size_t i = 1; i < shape.size(); ++i) {
-    const sim::Point2& a = shape[i - 1];
-    const sim::Point2& b = shape[i];
-    const double len = std::hypot(b.x - a.x, b.y - a.y);
-    const auto n = static_cast<std::size_t>(std::ceil(len / spacing_m));
-    for (std::size_t k = 1; k < n; ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(n);
-      out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), segment[i - 1]});
-    }
-    out.push_back({b.x, b.y, vertex_heading(i)});
+  heading.back() = heading[heading.size() - 2];
+  return heading;
+}
+
+std::vector<sim::Pose2> discrete_baseline(const maps::Lane& lane, double spacing_m) {
+  const std::vector<sim::Point2> points = maps::densify_polyline(lane.centreline, spacing_m);
+  const std::vector<double> heading = forward_difference_headings(points);
+  std::vector<sim::Pose2> out;
+  out.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out.push_back({points[i].x, points[i].y, heading[i]});
   }
   return out;
 }

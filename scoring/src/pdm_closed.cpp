@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "s2sim/scoring/pdm_corridor.h"
 #include "s2sim/scoring/pdm_path.h"
 #include "s2sim/scoring/pdm_scorer.h"
 #include "s2sim/scoring/polygon_predicates.h"
@@ -23,109 +24,6 @@ constexpr int kLeaderUpdateRate = 2;  // leading agents are searched on even ste
 constexpr int kSampleRes = 2;         // forecast maps every 0.2 s
 constexpr int kNumFrames = kTrajectorySteps / kSampleRes + 1;  // samples 0, 2, .., 50
 constexpr std::size_t kMaxVehicles = 50, kMaxPedestrians = 25, kMaxBicycles = 10, kMaxStatic = 50;
-
-// The driving corridor of a path: its substring ahead of the ego buffered by half the ego width
-// with square caps (shapely buffer, cap_style=square). Round joins are modelled exactly (a point
-// is inside when its distance to the polyline is at most the radius); GEOS approximates them by
-// 16 segments per quadrant, which differs only for objects grazing a bend's outer edge.
-class Corridor {
- public:
-  Corridor(std::vector<Point2> line, double radius) : line_(std::move(line)), radius_(radius) {
-    // Consecutive duplicates carry no direction.
-    line_.erase(
-        std::unique(line_.begin(), line_.end(),
-                    [](const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; }),
-        line_.end());
-    if (line_.size() >= 2) {
-      caps_[0] = cap(line_[1], line_[0]);
-      caps_[1] = cap(line_[line_.size() - 2], line_.back());
-    } else {
-      const Point2 c = line_.front();
-      caps_[0] = {Point2{c.x + radius_, c.y + radius_}, Point2{c.x - radius_, c.y + radius_},
-                  Point2{c.x - radius_, c.y - radius_}, Point2{c.x + radius_, c.y - radius_}};
-      caps_[1] = caps_[0];
-    }
-    bounds_ = bounds_of(line_);
-    bounds_ = {bounds_.min_x - radius_, bounds_.min_y - radius_, bounds_.max_x + radius_,
-               bounds_.max_y + radius_};
-  }
-
-  template <typename Ring>
-  bool intersects(const Ring& ring) const {
-    const Bounds rb = bounds_of(ring);
-    if (!bounds_overlap(rb, bounds_)) return false;
-    const std::span<const Point2> r(ring.data(), ring.size());
-    if (ring_intersects_quad(r, caps_[0]) || ring_intersects_quad(r, caps_[1])) return true;
-    if (line_.size() < 2) return false;
-    if (ring_strictly_contains(r, line_[0])) return true;
-    for (std::size_t i = 0; i + 1 < line_.size(); ++i) {
-      const Bounds sb{std::min(line_[i].x, line_[i + 1].x) - radius_,
-                      std::min(line_[i].y, line_[i + 1].y) - radius_,
-                      std::max(line_[i].x, line_[i + 1].x) + radius_,
-                      std::max(line_[i].y, line_[i + 1].y) + radius_};
-      if (!bounds_overlap(sb, rb)) continue;
-      // Distance from the segment to the polygon: vertex-to-edge distances, then (when they
-      // all exceed the radius) a crossing.
-      const Point2& a = line_[i];
-      const Point2& b = line_[i + 1];
-      for (const Point2& v : r) {
-        if (point_to_segment_distance(v, a, b) <= radius_) return true;
-      }
-      for (std::size_t j = 0; j < r.size(); ++j) {
-        const Point2& c = r[j];
-        const Point2& d = r[(j + 1) % r.size()];
-        if (point_to_segment_distance(a, c, d) <= radius_ ||
-            point_to_segment_distance(b, c, d) <= radius_ || segments_intersect(a, b, c, d)) {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-
-  // The same for a map polygon: it must meet the outer ring's area and the corridor must not lie
-  // in the open interior of one of its holes.
-  bool intersects(const maps::MapPolygon& polygon) const {
-    if (!intersects(polygon.ring)) return false;
-    for (const auto& hole : polygon.holes) {
-      if (inside_ring(hole)) return false;
-    }
-    return true;
-  }
-
- private:
-  // Whether the whole corridor lies strictly inside `ring`: no edge of the ring comes within the
-  // corridor and one of its points is inside.
-  bool inside_ring(const std::vector<Point2>& ring) const {
-    if (line_.size() < 2 || !ring_strictly_contains(ring, line_[0])) return false;
-    for (std::size_t j = 0; j < ring.size(); ++j) {
-      const Point2& c = ring[j];
-      const Point2& d = ring[(j + 1) % ring.size()];
-      if (segment_intersects_quad(c, d, caps_[0]) || segment_intersects_quad(c, d, caps_[1])) {
-        return false;
-      }
-      for (std::size_t i = 0; i + 1 < line_.size(); ++i) {
-        if (segment_distance(line_[i], line_[i + 1], c, d) <= radius_) return false;
-      }
-    }
-    return true;
-  }
-
-  // The square cap beyond `end`, coming from `from`.
-  Quad cap(const Point2& from, const Point2& end) const {
-    const double dx = end.x - from.x, dy = end.y - from.y;
-    const double n = std::sqrt(dx * dx + dy * dy);
-    const double ux = dx / n * radius_, uy = dy / n * radius_;  // along
-    const double vx = -uy, vy = ux;                             // across
-    return {Point2{end.x + ux + vx, end.y + uy + vy}, Point2{end.x + vx, end.y + vy},
-            Point2{end.x - vx, end.y - vy}, Point2{end.x + ux - vx, end.y + uy - vy}};
-  }
-
-  std::vector<Point2> line_;
-  double radius_;
-  std::array<Quad, 2> caps_{};
-  Bounds bounds_{};
-};
 
 // One object of the planning forecast (PDMObservation.update via PDMObjectManager).
 struct ForecastObject {
@@ -334,7 +232,7 @@ class PathUnroller {
   const Forecast& forecast_;
   const DrivableMap& map_;
   sim::VehicleParameters vehicle_;
-  Corridor corridor_;
+  PdmCorridor corridor_;
   std::vector<std::uint32_t> collided_;
 };
 
