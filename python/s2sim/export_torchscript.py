@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import warnings
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
@@ -95,7 +96,9 @@ def export(checkpoint: str, out: str, seed: int = 0) -> dict[str, Any]:
     model.eval()
     generator = torch.Generator().manual_seed(seed)
     example = tuple(torch.rand((1, *INPUT_SHAPES[n]), generator=generator) for n in inputs)
-    with torch.no_grad():
+    with torch.no_grad(), warnings.catch_warnings():
+        # nn.MultiheadAttention's shape asserts warn while tracing; the check below is what counts.
+        warnings.simplefilter("ignore", torch.jit.TracerWarning)
         traced = torch.jit.freeze(torch.jit.trace(model, example))
         check = tuple(torch.rand((3, *INPUT_SHAPES[n]), generator=generator) * 10 - 5 for n in inputs)
         expected, got = model(*check), traced(*check)

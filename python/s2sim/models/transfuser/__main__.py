@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 import torch
 
@@ -14,10 +14,10 @@ from s2sim.models.transfuser.config import SIZES, config_for
 from s2sim.models.transfuser.model import TransfuserModel
 
 
-def init_checkpoint(out: str, size: str = "mini", seed: int = 0) -> Checkpoint:
+def init_checkpoint(out: str, size: str = "mini", seed: int = 0, **overrides: Any) -> Checkpoint:
     """Writes a random-init (untrained) checkpoint: for tests and demos only."""
     torch.manual_seed(seed)
-    model = TransfuserModel(config_for(size))
+    model = TransfuserModel(config_for(size, **overrides))
     config = model.checkpoint_config()
     config["trained"] = False
     config["note"] = f"random initialisation (torch.manual_seed({seed})), untrained: for tests and demos only"
