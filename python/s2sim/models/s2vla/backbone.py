@@ -40,20 +40,25 @@ class Block(nn.Module):
         self.norm2 = nn.LayerNorm(dim)
         self.mlp = nn.Sequential(nn.Linear(dim, mlp_dim), nn.GELU(), nn.Linear(mlp_dim, dim))
 
-    def forward(self, x: torch.Tensor, mask: Optional[torch.Tensor] = None,
+    def forward(self, x: torch.Tensor, bias: Optional[torch.Tensor] = None,
                 cache: Optional[tuple[torch.Tensor, torch.Tensor]] = None
                 ) -> tuple[torch.Tensor, tuple[torch.Tensor, torch.Tensor]]:
-        """``mask``: (B, 1, Tq, Tk) bool, True = may attend; ``cache``: earlier keys and values."""
+        """``bias``: (B * heads, Tq, Tk) additive mask (0 or -inf-like); ``cache``: earlier keys, values."""
         b, t, _ = x.shape
         q, k, v = self.qkv(self.norm1(x)).chunk(3, dim=-1)
-        q, k, v = (z.view(b, t, self.heads, -1).transpose(1, 2) for z in (q, k, v))
+        q, k, v = (z.reshape(b, t, self.heads, -1).transpose(1, 2).reshape(b * self.heads, t, -1) for z in (q, k, v))
         if cache is not None:
-            k = torch.cat([cache[0], k], dim=2)
-            v = torch.cat([cache[1], v], dim=2)
-        scores = q @ k.transpose(-1, -2) / math.sqrt(q.shape[-1])
-        if mask is not None:
-            scores = scores.masked_fill(~mask, torch.finfo(scores.dtype).min)
-        attended = (scores.softmax(dim=-1) @ v).transpose(1, 2).reshape(b, t, -1)
+            k = torch.cat([cache[0], k], dim=1)
+            v = torch.cat([cache[1], v], dim=1)
+        scale = 1.0 / math.sqrt(q.shape[-1])
+        # One fused multiply-add with the mask: long prompts (2,400 tokens) make each extra
+        # full-size temporary costly.
+        if bias is None:
+            scores = torch.bmm(q, k.transpose(1, 2)).mul_(scale)
+        else:
+            scores = torch.baddbmm(bias, q, k.transpose(1, 2), alpha=scale)
+        attended = torch.bmm(scores.softmax(dim=-1), v)
+        attended = attended.reshape(b, self.heads, t, -1).transpose(1, 2).reshape(b, t, -1)
         x = x + self.out(attended)
         return x + self.mlp(self.norm2(x)), (k, v)
 
@@ -146,15 +151,18 @@ class LanguageModel(nn.Module):
                 positions: torch.Tensor, cache: Optional[KVCache] = None
                 ) -> tuple[list[torch.Tensor], KVCache]:
         """``key_mask``: (B, T_cache + T) bool over every key so far; returns hidden states, cache."""
-        t = embeddings.shape[1]
+        b, t = embeddings.shape[:2]
         total = key_mask.shape[1]
         causal = torch.ones(t, total, dtype=torch.bool, device=embeddings.device).tril(total - t)
-        mask = causal[None, None] & key_mask[:, None, None, :]
+        allowed = causal[None] & key_mask[:, None, :]
+        bias = torch.zeros(allowed.shape, dtype=embeddings.dtype).masked_fill_(~allowed, torch.finfo(embeddings.dtype).min)
+        heads = self.layers[0].heads if len(self.layers) else 1
+        bias = bias.repeat_interleave(heads, dim=0) if heads > 1 else bias
         x = embeddings + self.position(positions.clamp(max=self.position.num_embeddings - 1))
         hidden = [x]
         new_cache: KVCache = []
         for i, layer in enumerate(self.layers):
-            x, kv = layer(x, mask, cache[i] if cache else None)
+            x, kv = layer(x, bias, cache[i] if cache else None)
             hidden.append(x)
             new_cache.append(kv)
         return hidden, new_cache

@@ -58,7 +58,7 @@ def sample_from_input(agent_input: AgentInput, config: S2VLAConfig, tokenizer: A
     sample: Sample = {
         "pixel_values": dynamic_tiles(image, config.min_tiles, config.max_tiles, config.image_size),
         "input_ids": torch.tensor(tokenizer.encode(text), dtype=torch.long),
-        "ego_history": torch.from_numpy(history),
+        "ego_history": torch.from_numpy(history.copy()),
     }
     if trajectory is not None:
         poses_gt = np.asarray(trajectory, dtype=np.float32)
@@ -69,10 +69,10 @@ def sample_from_input(agent_input: AgentInput, config: S2VLAConfig, tokenizer: A
                                             dtype=torch.long)
     targets = agent_input.targets
     if "bev_semantic" in targets:
-        sample["bev_semantic"] = torch.from_numpy(np.asarray(targets["bev_semantic"], dtype=np.int64))
+        sample["bev_semantic"] = torch.from_numpy(np.array(targets["bev_semantic"], dtype=np.int64))
     if "agent_states" in targets and "agent_labels" in targets:
-        sample["agent_states"] = torch.from_numpy(np.asarray(targets["agent_states"], dtype=np.float32))
-        sample["agent_labels"] = torch.from_numpy(np.asarray(targets["agent_labels"], dtype=np.float32))
+        sample["agent_states"] = torch.from_numpy(np.array(targets["agent_states"], dtype=np.float32))
+        sample["agent_labels"] = torch.from_numpy(np.array(targets["agent_labels"], dtype=np.float32))
     return sample
 
 

@@ -93,7 +93,7 @@ def dynamic_tiles(image: Any, min_num: int = 1, max_num: int = 12,
         raise ValueError(f"tiling: expected an (H, W, 3) uint8 RGB image, got {array.dtype} {array.shape}")
     height, width = array.shape[:2]
     cols, rows = choose_grid(width, height, min_num, max_num, image_size)
-    chw = torch.from_numpy(np.ascontiguousarray(array)).permute(2, 0, 1).to(torch.float32)
+    chw = torch.from_numpy(np.array(array, copy=True)).permute(2, 0, 1).to(torch.float32)  # may be read-only
     resized = _resize_uint8(chw, rows * image_size, cols * image_size)
     tiles = [
         resized[:, r * image_size:(r + 1) * image_size, c * image_size:(c + 1) * image_size]
