@@ -5,6 +5,7 @@ s2sim_library(maps
     src/content_hash.cpp
     src/coverage.cpp
     src/lane_area.cpp
+    src/lane_smoothing.cpp
     src/lane_graph.cpp
     src/map.cpp
     src/map_builder.cpp

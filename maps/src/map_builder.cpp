@@ -9,6 +9,7 @@
 #include <s2sim/sim/input_error.h>
 
 #include "lane_area.h"
+#include "lane_smoothing.h"
 
 namespace s2sim::maps::detail {
 namespace {
@@ -51,12 +52,15 @@ std::string at_line(const std::string& file, int line) {
 
 class Builder {
  public:
-  Builder(const SumoNet& net, double gap) : net_(net), gap_(gap) {}
+  Builder(const SumoNet& net, double gap, double chord_error)
+      : net_(net), gap_(gap), chord_error_(chord_error) {}
 
   MapData build() {
     find_genuine_walking_areas();
     collect_lanes();
     connect_lanes();
+    drop_zero_length_connectors();
+    link_roadblocks();
     build_intersections();
     build_lane_and_roadblock_areas();
     build_pedestrian_areas();
@@ -127,17 +131,24 @@ class Builder {
       rb.from_junction = edge.from_junction;
       rb.to_junction = edge.to_junction;
       const auto rb_index = static_cast<std::uint32_t>(map_.roadblocks.size());
-      for (const SumoLane* sl : road) {
+      std::vector<std::vector<Point2>> shapes;
+      for (const SumoLane* sl : road) shapes.push_back(without_repeats(sl->shape));
+      if (chord_error_ > 0.0) shapes = smooth_lane_group(shapes, chord_error_);
+      for (std::size_t k = 0; k < road.size(); ++k) {
+        const SumoLane* sl = road[k];
         Lane lane;
         lane.id = sl->id;
         lane.is_connector = connector;
         lane.roadblock = rb_index;
         lane.sumo_index = sl->index;
-        lane.centreline = without_repeats(sl->shape);
+        lane.centreline = std::move(shapes[k]);
         if (lane.centreline.size() < 2) {
-          warn(at_line(net_.file, sl->line) + ": lane '" + sl->id +
-               "' has no length (all shape points equal); it keeps its graph links but has no "
-               "area");
+          // Connectors without length are dropped after linking (drop_zero_length_connectors).
+          if (!connector) {
+            warn(at_line(net_.file, sl->line) + ": lane '" + sl->id +
+                 "' has no length (all shape points equal); it keeps its graph links but has no "
+                 "area");
+          }
           lane.centreline = {sl->shape.front(), sl->shape.front()};
         }
         lane.length_m = polyline_length(lane.centreline);
@@ -214,6 +225,10 @@ class Builder {
         }
       }
     }
+  }
+
+  // nuPlan's roadblock graph (incoming / outgoing edges) from the lane graph.
+  void link_roadblocks() {
     for (Roadblock& rb : map_.roadblocks) {
       for (std::uint32_t li : rb.lanes) {
         for (std::uint32_t s : map_.lanes[li].successors) {
@@ -225,6 +240,95 @@ class Builder {
         }
       }
     }
+  }
+
+  // netconvert writes internal lanes whose points are all equal (e.g. where an edge is split at
+  // a junction without area: `:a3_a4.-40_0_*` on `arterial`); nuPlan's polylines need a length.
+  // Such a connector goes (a documented repair, no warning: netconvert writes them routinely);
+  // its predecessors lead straight to its successors (in its place in their successor order),
+  // which inherit its signal and turn if they have none.
+  void drop_zero_length_connectors() {
+    std::vector<bool> drop(map_.lanes.size(), false);
+    for (std::uint32_t li = 0; li < map_.lanes.size(); ++li) {
+      drop[li] = map_.lanes[li].is_connector && map_.lanes[li].length_m <= 0.0;
+    }
+    if (std::find(drop.begin(), drop.end(), true) == drop.end()) return;
+    for (std::uint32_t d = 0; d < map_.lanes.size(); ++d) {
+      if (!drop[d]) continue;
+      const Lane& gone = map_.lanes[d];
+      for (std::uint32_t s : gone.successors) {
+        Lane& next = map_.lanes[s];
+        if (next.is_connector && next.traffic_light.empty() && !gone.traffic_light.empty()) {
+          next.traffic_light = gone.traffic_light;
+          next.link_index = gone.link_index;
+        }
+        if (next.is_connector && next.turn == TurnDirection::kUnknown) next.turn = gone.turn;
+      }
+      // Later dropped lanes see these links and pass them on in turn.
+      for (std::uint32_t p : gone.predecessors) {
+        if (p == d) continue;
+        auto& succ = map_.lanes[p].successors;
+        auto at = std::find(succ.begin(), succ.end(), d);
+        if (at == succ.end()) continue;
+        at = succ.erase(at);
+        for (std::uint32_t s : gone.successors) {
+          if (s == p || s == d || std::find(succ.begin(), succ.end(), s) != succ.end()) continue;
+          at = std::next(succ.insert(at, s));
+        }
+      }
+      for (std::uint32_t s : gone.successors) {
+        if (s == d) continue;
+        auto& pred = map_.lanes[s].predecessors;
+        auto at = std::find(pred.begin(), pred.end(), d);
+        if (at == pred.end()) continue;
+        at = pred.erase(at);
+        for (std::uint32_t p : gone.predecessors) {
+          if (p == s || p == d || std::find(pred.begin(), pred.end(), p) != pred.end()) continue;
+          at = std::next(pred.insert(at, p));
+        }
+      }
+    }
+    // Renumber the lanes that stay; roadblocks left without lanes go too.
+    std::vector<std::int64_t> new_lane(map_.lanes.size(), -1);
+    std::vector<Lane> lanes;
+    for (std::uint32_t li = 0; li < map_.lanes.size(); ++li) {
+      if (drop[li]) continue;
+      new_lane[li] = static_cast<std::int64_t>(lanes.size());
+      lanes.push_back(std::move(map_.lanes[li]));
+    }
+    const auto remap = [&](std::vector<std::uint32_t>& v) {
+      std::vector<std::uint32_t> out;
+      for (std::uint32_t x : v) {
+        if (new_lane[x] >= 0) out.push_back(static_cast<std::uint32_t>(new_lane[x]));
+      }
+      v = std::move(out);
+    };
+    // A dropped neighbour is skipped over to the next lane on that side.
+    const auto neighbour = [&](std::int32_t n, bool left) {
+      while (n >= 0 && drop[static_cast<std::size_t>(n)]) {
+        const Lane& gone = map_.lanes[static_cast<std::size_t>(n)];
+        n = left ? gone.left : gone.right;
+      }
+      return n < 0 ? -1 : static_cast<std::int32_t>(new_lane[static_cast<std::size_t>(n)]);
+    };
+    for (Lane& l : lanes) {
+      remap(l.successors);
+      remap(l.predecessors);
+      l.left = neighbour(l.left, true);
+      l.right = neighbour(l.right, false);
+    }
+    std::vector<Roadblock> roadblocks;
+    for (Roadblock& rb : map_.roadblocks) {
+      remap(rb.lanes);
+      if (rb.lanes.empty()) continue;
+      for (std::uint32_t li : rb.lanes)
+        lanes[li].roadblock = static_cast<std::uint32_t>(roadblocks.size());
+      roadblocks.push_back(std::move(rb));
+    }
+    map_.lanes = std::move(lanes);
+    map_.roadblocks = std::move(roadblocks);
+    lane_by_id_.clear();
+    for (std::uint32_t li = 0; li < map_.lanes.size(); ++li) lane_by_id_[map_.lanes[li].id] = li;
   }
 
   // Where a lane leads into its successor with a small kink, their flat end caps leave a wedge
@@ -456,6 +560,7 @@ class Builder {
 
   const SumoNet& net_;
   double gap_;
+  double chord_error_;  // lane smoothing; 0: SUMO's polylines as they are
   MapData map_;
   std::unordered_map<std::string, std::uint32_t> lane_by_id_;
   std::unordered_set<std::string> genuine_walking_areas_;
@@ -463,8 +568,8 @@ class Builder {
 
 }  // namespace
 
-MapData build_map(const SumoNet& net, double gap_closing_m) {
-  return Builder(net, gap_closing_m).build();
+MapData build_map(const SumoNet& net, double gap_closing_m, double smoothing_chord_error_m) {
+  return Builder(net, gap_closing_m, smoothing_chord_error_m).build();
 }
 
 }  // namespace s2sim::maps::detail

@@ -27,8 +27,8 @@ namespace {
 
 constexpr char kMagic[8] = {'S', '2', 'S', 'I', 'M', 'M', 'A', 'P'};
 // Bump when the file layout or the import's output changes: old files are then rebuilt.
-constexpr std::uint32_t kFormatVersion = 3;
-constexpr std::uint32_t kImportVersion = 1;
+constexpr std::uint32_t kFormatVersion = 4;
+constexpr std::uint32_t kImportVersion = 2;  // 2: smoothed lanes, zero-length connectors dropped
 
 // The payload's checksum: its SHA-256 digest.
 std::array<std::uint8_t, 32> checksum_of(std::string_view payload) {
@@ -162,7 +162,8 @@ std::string env_or_empty(const char* name) {
 std::string cache_key(const std::vector<std::string>& sources, const ImportOptions& options) {
   std::string key = detail::content_hash_of_files(sources, options.max_file_bytes);
   // The import's parameters are part of what was compiled.
-  key += std::to_string(options.gap_closing_m) + ":" + std::to_string(kImportVersion);
+  key += std::to_string(options.gap_closing_m) + ":" + std::to_string(kImportVersion) + ":" +
+         std::to_string(options.smoothing_chord_error_m);
   return sim::sha256_hex(key);
 }
 

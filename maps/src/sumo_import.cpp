@@ -52,7 +52,7 @@ MapData import_sumo_network(const std::string& net_path, const ImportOptions& op
   for (std::size_t i = 1; i < sources.size(); ++i) {
     detail::read_sumo_additional(sources[i], net, options.max_file_bytes);
   }
-  MapData data = detail::build_map(net, options.gap_closing_m);
+  MapData data = detail::build_map(net, options.gap_closing_m, options.smoothing_chord_error_m);
   data.name = network_stem(net_path);
   data.source = net_path;
   data.additional_files.assign(sources.begin() + 1, sources.end());

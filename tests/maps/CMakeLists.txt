@@ -2,6 +2,7 @@ s2sim_test(test_maps
   SOURCES
     centreline_test.cpp
     lane_graph_test.cpp
+    lane_smoothing_test.cpp
     map_input_limits_test.cpp
     map_store_test.cpp
     polygon_index_test.cpp

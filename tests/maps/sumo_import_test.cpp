@@ -270,7 +270,8 @@ TEST(SumoImportTJunction, IntersectionAlsoCoversConnectorsOutsideItsShape) {
 // --- bends ------------------------------------------------------------------------------------
 
 TEST(SumoImportBend, MitredOuterCornerAndInnerSide) {
-  const Map map = load("bend.net.xml");
+  // SUMO's polyline as it is: this is about the band's mitres, not the smoothing.
+  const Map map = load("bend.net.xml", {.smoothing_chord_error_m = 0.0});
   const std::uint32_t b = *map.find_lane("B_0");
   const auto in_b = [&](double x, double y) {
     const auto lanes = map.lanes_containing({x, y});
@@ -296,7 +297,8 @@ TEST(SumoImportBend, MitredOuterCornerAndInnerSide) {
 }
 
 TEST(SumoImportBend, HairpinStaysCoveredWithoutASpike) {
-  const Map map = load("bend.net.xml");
+  // SUMO's polyline as it is: this is about the band's mitres, not the smoothing.
+  const Map map = load("bend.net.xml", {.smoothing_chord_error_m = 0.0});
   const std::uint32_t h = *map.find_lane("H_0");
   const Lane& lane = map.lanes()[h];
   ASSERT_EQ(lane.polygons.size(), 1u);

@@ -34,6 +34,11 @@ struct ImportOptions {
   // Every piece (lane segment, bend, junction shape, parking strip) is grown by this much before
   // the unions, so that the 0.01 m rounding gaps of SUMO coordinates close.
   double gap_closing_m = 0.01;
+  // SUMO lane shapes kink at every vertex; nuPlan's lanes are curves. Each interior vertex of a
+  // road lane becomes a circular arc (within half of each of its segments, so lane ends stay),
+  // drawn as chords at most this far from the arc; the lane's area and baseline both follow it.
+  // 0 keeps SUMO's polylines.
+  double smoothing_chord_error_m = 0.01;
   // Files larger than this (decompressed) are an InputError naming the file and the bound.
   std::size_t max_file_bytes = kMaxMapFileBytes;
 };
