@@ -55,6 +55,8 @@ find_package(SQLite3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
+# libcrypto: SHA-256 of content hashes (sim/src/content_hash.cpp).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 # msgpack-cxx is used header-only (MSGPACK_NO_BOOST); its CMake config would pull in Boost.
 find_path(MSGPACK_INCLUDE_DIR msgpack.hpp REQUIRED)
