@@ -169,14 +169,23 @@ std::vector<std::string> case_files_in(const std::filesystem::path& dir) {
   return files;
 }
 
-// Scores every case of a folder: one line per case and a summary; returns the exit code
-// (1 when any case with expected values differs).
+// Scores every case of a folder: one line per case and a summary. A case that cannot be read or
+// scored (bad input) is reported as invalid with its reason and the others are still scored.
+// Returns the exit code: 2 when any case was invalid, else 1 when any counted case differs.
 int score_folder(const std::filesystem::path& dir, Mode mode, std::ostream& out) {
-  int passed = 0, failed = 0, skipped = 0;
+  int passed = 0, failed = 0, invalid = 0, skipped = 0;
   for (const std::string& file : case_files_in(dir)) {
-    const scoring::ScoringCase sc = scoring::read_scoring_case(file);
     const std::string name = std::filesystem::path(file).stem().string();
-    const CaseResult r = score_case(sc, mode, false);
+    scoring::ScoringCase sc;
+    CaseResult r;
+    try {
+      sc = scoring::read_scoring_case(file);
+      r = score_case(sc, mode, false);
+    } catch (const InputError& e) {
+      ++invalid;
+      out << name << "  INVALID: " << e.what() << "\n";
+      continue;
+    }
     out << name << "  score " << (r.output.contains("score") ? r.output["score"].dump() : "-");
     if (!r.has_expected) {
       out << "\n";
@@ -193,10 +202,16 @@ int score_folder(const std::filesystem::path& dir, Mode mode, std::ostream& out)
       out << "\n";
     }
   }
-  if (passed + failed > 0) {
-    out << passed << " passed, " << failed << " failed";
+  if (passed + failed + invalid > 0) {
+    out << passed << " passed, " << failed << " failed, " << invalid << " invalid";
     if (skipped > 0) out << ", " << skipped << " fragile skipped";
     out << " (" << mode_info(mode).name << ")\n";
+  }
+  if (invalid > 0) {
+    out.flush();
+    std::cerr << "s2sim: " << dir.string() << ": " << invalid << " invalid scoring case"
+              << (invalid == 1 ? "" : "s") << " (listed above)\n";
+    return 2;
   }
   return failed > 0 ? 1 : 0;
 }
@@ -289,7 +304,7 @@ void add_score_command(CLI::App& app) {
       "v2.2 EPDMS)");
   cmd->add_option("--case", options->case_path,
                   "An s2sim-scoring-case/1 file, or a folder of them (then one line per case and "
-                  "an 'N passed, M failed' summary against the cases' expected values)");
+                  "an 'N passed, M failed, K invalid' summary against the cases' expected values)");
   cmd->add_option("--split", options->split,
                   "A split (name, .yaml definition or .sqlite store): score against its scene "
                   "--token, preparing NAVSIM's metric cache for it");

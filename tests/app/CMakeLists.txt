@@ -2,6 +2,7 @@
 s2sim_test(test_app
   SOURCES
     score_command_test.cpp
+    score_folder_cli_test.cpp
     map_command_test.cpp
     simulate_command_test.cpp
   LIBS s2sim_sim nlohmann_json::nlohmann_json

@@ -52,7 +52,8 @@ TEST_F(ScoreCommand, EveryReferenceCaseMatchesNavsimInAllModes) {
   for (const std::string mode : {"navsim-v1", "navsim-v2", "navsim-v2-scorer-only"}) {
     const CommandResult r = run("score --case " + kCases.string() + " --scorer " + mode);
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("24 passed, 0 failed (" + mode + ")"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("24 passed, 0 failed, 0 invalid (" + mode + ")"), std::string::npos)
+        << r.out;
   }
 }
 
@@ -100,7 +101,7 @@ TEST_F(ScoreCommand, AFolderWithAWrongExpectedValueFails) {
   EXPECT_NE(r.out.find("059_tampered  score 1.0  FAILED: score 1.0 (expected 0.5);"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("2 passed, 1 failed (navsim-v1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 passed, 1 failed, 0 invalid (navsim-v1)"), std::string::npos) << r.out;
 }
 
 TEST_F(ScoreCommand, BadInputIsOneLineAndExitCodeTwo) {
