@@ -1,7 +1,9 @@
 """Driving models s2sim ships: NAVSIM's baselines, as s2sim agents.
 
 ``s2sim.models.ego_status_mlp``: NAVSIM's Ego-Status MLP (``EgoStatusMLP``, the ``nn.Module``,
-and ``EgoStatusMLPAgent``, the ``AbstractAgent`` that serves it from a checkpoint). Importing
+and ``EgoStatusMLPAgent``, the ``AbstractAgent`` that serves it from a checkpoint).
+``s2sim.models.transfuser``: NAVSIM's TransFuser, full size and ``mini`` (``TransfuserAgent``).
+Every model package has ``build_model(config)`` for ``s2sim.train`` (docs/models.md). Importing
 this package does not import torch; the model modules do.
 """
 
