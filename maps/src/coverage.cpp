@@ -32,16 +32,8 @@ double start_heading(const Lane& l) {
   return polyline_vertex_heading(l.centreline, 0);
 }
 
-// The point at arc length s along the lane path, continuing into the straightest successor
-// (s > length) or predecessor (s < 0); nullopt beyond a dead end (or a U-turn).
-std::optional<Point2> path_point(const Map& map, std::uint32_t li, double s, int depth = 0) {
-  const Lane& lane = map.lanes()[li];
-  if (s >= 0.0 && s <= lane.length_m) {
-    const sim::Pose2 p = Centreline(lane.centreline).pose_at(s);
-    return Point2{p.x, p.y};
-  }
-  if (depth > 8) return std::nullopt;
-  const bool forward = s > lane.length_m;
+// The straightest successor (forward) or predecessor of a lane; nullopt at a dead end.
+std::optional<std::uint32_t> straightest_next(const Map& map, const Lane& lane, bool forward) {
   const auto& next = forward ? lane.successors : lane.predecessors;
   const double h = forward ? end_heading(lane) : start_heading(lane);
   std::optional<std::uint32_t> best;
@@ -54,9 +46,58 @@ std::optional<Point2> path_point(const Map& map, std::uint32_t li, double s, int
         std::abs(sim::normalize_angle((forward ? start_heading(nl) : end_heading(nl)) - h));
     if (err < best_err) best_err = err, best = n;
   }
+  return best;
+}
+
+// The point at arc length s along the lane path, continuing into the straightest successor
+// (s > length) or predecessor (s < 0); nullopt beyond a dead end (or a U-turn).
+std::optional<Point2> path_point(const Map& map, std::uint32_t li, double s, int depth = 0) {
+  const Lane& lane = map.lanes()[li];
+  if (s >= 0.0 && s <= lane.length_m) {
+    const sim::Pose2 p = Centreline(lane.centreline).pose_at(s);
+    return Point2{p.x, p.y};
+  }
+  if (depth > 8) return std::nullopt;
+  const bool forward = s > lane.length_m;
+  const auto best = straightest_next(map, lane, forward);
   if (!best) return std::nullopt;
   const double rest = forward ? s - lane.length_m : s + map.lanes()[*best].length_m;
   return path_point(map, *best, rest, depth + 1);
+}
+
+// Where the lane path ends (a dead end, or only a U-turn beyond) within reach_m of arc length s,
+// forward or backward: the end point, heading out of the road; nullopt if it goes on that far.
+std::optional<sim::Pose2> path_end(const Map& map, std::uint32_t li, double s, double reach_m,
+                                   bool forward, int depth = 0) {
+  const Lane& lane = map.lanes()[li];
+  const double rest = forward ? lane.length_m - s : s;
+  if (rest >= reach_m || depth > 8) return std::nullopt;
+  if (const auto next = straightest_next(map, lane, forward)) {
+    return path_end(map, *next, forward ? 0.0 : map.lanes()[*next].length_m, reach_m - rest,
+                    forward, depth + 1);
+  }
+  const Point2& p = forward ? lane.centreline.back() : lane.centreline.front();
+  return sim::Pose2{p.x, p.y, forward ? end_heading(lane) : start_heading(lane) + M_PI};
+}
+
+// Whether an outside point of the box lies beyond the flat cap of a lane end near the box. The
+// path samples of classify() stay on the box axis; a box turned against the path (the start of
+// a turning connector fed by a stub shorter than half a box, e.g. where an OSM way is cut at
+// the map border) pokes a rear corner past the stub's cap while the axis sample stays on it.
+bool corner_beyond_path_end(const Map& map, const sim::VehicleParameters& vehicle,
+                            const CoverageFailure& f) {
+  const double reach = std::hypot(vehicle.length() / 2.0, vehicle.width / 2.0);
+  const auto corners = sim::OrientedBox{f.box_center, vehicle.length(), vehicle.width}.corners();
+  for (const bool forward : {true, false}) {
+    const auto end = path_end(map, f.lane, f.progress_m, reach, forward);
+    if (!end) continue;
+    const double c = std::cos(end->heading), s = std::sin(end->heading);
+    for (int k = 0; k < 4; ++k) {
+      if ((f.outside & (1u << k)) == 0) continue;
+      if (c * (corners[k].x - end->x) + s * (corners[k].y - end->y) > 0.0) return true;
+    }
+  }
+  return false;
 }
 
 void classify(const Map& map, const sim::VehicleParameters& vehicle, CoverageFailure& f) {
@@ -82,6 +123,8 @@ void classify(const Map& map, const sim::VehicleParameters& vehicle, CoverageFai
     f.reason = CoverageReason::kMapEdge;
   } else if (deviation > slack + kDeviationTolerance) {
     f.reason = CoverageReason::kCurve;
+  } else if (corner_beyond_path_end(map, vehicle, f)) {
+    f.reason = CoverageReason::kMapEdge;
   } else {
     f.reason = CoverageReason::kUnexplained;
   }
