@@ -141,7 +141,7 @@ def test_each_ablation_switch_changes_the_graph() -> None:
     assert sorted(out) == ["text_logits"] and out["text_logits"].shape == (1, 12, text.tokenizer.vocab_size)
     assert sorted(text.loss(batch, out)) == ["text", "total"]
     text.config = replace(text.config, text_max_new_tokens=6)
-    decoded = text({k: v for k, v in batch.items() if k not in ("target_ids", "target_mask")})
+    decoded = text({k: v for k, v in batch.items() if k not in ("target_ids", "target_mask", "trajectory")})
     assert decoded["trajectory"].shape == (1, 8, 3) and decoded["text_complete"] == [False]
     with torch.no_grad():
         outs = {name: built[name](batch) for name in ("semantic", "spatial", "full")}
@@ -208,3 +208,44 @@ def test_agent_end_to_end_checkpoint_and_serving(tmp_path: Path, start_server: A
     config_path.write_text(json.dumps(dict(config, model="transfuser")))
     with pytest.raises(CheckpointError, match="model is 'transfuser', expected 's2vla'"):
         S2VLAAgent(checkpoint=str(tmp_path / "ckpt"))
+
+
+def test_trainer_contract_on_s2sim_training_samples() -> None:
+    # s2sim.train's model section -> build_model; a batch of the sample format's keys (tiles
+    # stored as uint8, pre-pooled to tiny's 112 px) is completed by the model itself.
+    from s2sim.train.models import build_model as trainer_build_model
+    from s2sim.models.s2vla.tiling import dynamic_tiles, normalize, tiles_uint8
+
+    small = {"llm_layers": 4, "tap_layers": [1, 2, 3, 4], "vit_layers": 1, "llm_dim": 32, "llm_attn_dim": 32,
+             "llm_mlp_dim": 64, "spatial_dim": 32, "adapter_dim": 32, "adapter_ffn": 64, "map_channels": [8, 8, 8]}
+    image = np.random.default_rng(1).integers(0, 256, size=(1080, 1920, 3), dtype=np.uint8)
+    stored = tiles_uint8(image, pool=4)
+    assert stored.shape == (9, 3, 112, 112) and stored.dtype == np.uint8
+    pooled = torch.nn.functional.avg_pool2d(dynamic_tiles(image), 4)
+    assert float((normalize(torch.from_numpy(stored).float()) - pooled).abs().max()) < 0.01  # uint8 rounding only
+    history = torch.zeros(2, 4, 7)
+    history[:, :, 0] = torch.tensor([-4.5, -3.0, -1.5, 0.0])
+    history[:, :, 3] = 3.0
+    batch = {
+        "token": ["a", "b"],
+        "cam_f0_tiles": torch.from_numpy(np.stack([stored, stored])),
+        "ego_status": torch.tensor([[3.0, 0.0, 0.0, 0.0, 0, 1, 0, 0], [3.0, 0.0, 0.0, 0.0, 1, 0, 0, 0]]),
+        "ego_history": history,
+        "trajectory": torch.cumsum(torch.full((2, 8, 3), 0.1), dim=1),
+        "bev_semantic": torch.zeros(2, 128, 256, dtype=torch.uint8),
+        "agent_states": torch.zeros(2, 30, 5),
+        "agent_labels": torch.zeros(2, 30, dtype=torch.uint8),
+    }
+    torch.manual_seed(0)
+    model = trainer_build_model({"name": "s2vla-tiny", **small})
+    parts = model.loss(batch, model(batch))
+    assert "map" in parts and float(parts["agent_l1"]) == 0.0  # no ground-truth boxes: nothing matched
+    prepared = model.prepare(batch)
+    assert prepared["ego_history"].shape == (2, 28) and prepared["input_ids"].shape[0] == 2
+    tokenizer = model.tokenizer
+    assert tokenizer.decode(prepared["input_ids"][1].tolist()).count("LEFT") == 1
+    text = trainer_build_model({"name": "s2vla-tiny", "ablation": "text", **small})
+    assert sorted(text.loss(batch, text(batch))) == ["text", "total"]
+    config = model.checkpoint_config()
+    assert config["model"] == "s2vla" and config["s2vla"]["llm_layers"] == 4
+    assert config["trajectory_sampling"] == {"num_poses": 8, "interval_length": 0.5}

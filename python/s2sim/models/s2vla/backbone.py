@@ -69,7 +69,8 @@ class VisionEncoder(nn.Module):
     def __init__(self, config: S2VLAConfig) -> None:
         super().__init__()
         self.pool = max(config.vit_pool, 1)
-        side = config.image_size // self.pool // config.vit_patch
+        self.pooled_size = config.image_size // self.pool
+        side = self.pooled_size // config.vit_patch
         self.dim = config.vit_dim
         if config.projector_rank:  # stand-in: a cheap factorised patch embedding of the same shapes
             self.patch = nn.Sequential(
@@ -84,7 +85,8 @@ class VisionEncoder(nn.Module):
             for _ in range(config.vit_layers))
 
     def embed(self, tiles: torch.Tensor) -> torch.Tensor:
-        if self.pool > 1:
+        """448 px tiles, or tiles already average-pooled to 448 / vit_pool (compact training samples)."""
+        if self.pool > 1 and tiles.shape[-1] != self.pooled_size:
             tiles = F.avg_pool2d(tiles, self.pool)
         patches = self.patch(tiles).flatten(2).transpose(1, 2)
         cls = self.cls.expand(patches.shape[0], -1, -1)

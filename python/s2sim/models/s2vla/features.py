@@ -16,6 +16,7 @@ import torch
 
 from s2sim.agent import NUM_HISTORY_FRAMES, AgentInput
 from s2sim.models.s2vla.config import S2VLAConfig
+from s2sim.models.s2vla.model import pad_left, pad_right
 from s2sim.models.s2vla.prompt import prompt_text, trajectory_text
 from s2sim.models.s2vla.tiling import dynamic_tiles, num_patches
 
@@ -82,23 +83,9 @@ def collate(samples: Sequence[Sample], pad_id: int) -> dict[str, torch.Tensor]:
     if not samples:
         raise ValueError("collate: no samples")
     batch: dict[str, torch.Tensor] = {}
-    longest = max(len(s["input_ids"]) for s in samples)
-    ids = torch.full((len(samples), longest), pad_id, dtype=torch.long)
-    mask = torch.zeros((len(samples), longest), dtype=torch.bool)
-    for i, s in enumerate(samples):
-        n = len(s["input_ids"])
-        ids[i, longest - n:] = s["input_ids"]
-        mask[i, longest - n:] = True
-    batch["input_ids"], batch["attention_mask"] = ids, mask
+    batch["input_ids"], batch["attention_mask"] = pad_left([s["input_ids"] for s in samples], pad_id)
     if all("target_ids" in s for s in samples):
-        longest = max(len(s["target_ids"]) for s in samples)
-        target = torch.full((len(samples), longest), pad_id, dtype=torch.long)
-        target_mask = torch.zeros((len(samples), longest), dtype=torch.bool)
-        for i, s in enumerate(samples):
-            n = len(s["target_ids"])
-            target[i, :n] = s["target_ids"]
-            target_mask[i, :n] = True
-        batch["target_ids"], batch["target_mask"] = target, target_mask
+        batch["target_ids"], batch["target_mask"] = pad_right([s["target_ids"] for s in samples], pad_id)
     for key in ("pixel_values", "ego_history", "trajectory", "bev_semantic", "agent_states", "agent_labels"):
         if all(key in s for s in samples):
             batch[key] = torch.stack([s[key] for s in samples])

@@ -4,6 +4,9 @@ Batch (``features.collate`` builds it): ``pixel_values`` (B, 9, 3, 448, 448) flo
 ``input_ids`` / ``attention_mask`` (B, T) left-padded prompt, ``ego_history`` (B, 28); targets
 ``trajectory`` (B, 8, 3), ``bev_semantic`` (B, 128, 256), ``agent_states`` (B, 30, 5),
 ``agent_labels`` (B, 30), and for the text-decoding baseline ``target_ids`` / ``target_mask``.
+A batch of s2sim training samples (``s2sim.train``: ``cam_f0_tiles`` uint8, ``ego_status``,
+``ego_history`` (B, 4, 7), ...) is completed by ``prepare`` (tiles normalised, prompt and answer
+tokenised), so the trainer needs no S2-VLA-specific code.
 
 Outputs: ``trajectory`` (B, 8, 3); with the auxiliary heads ``bev_semantic`` (B, C, 128, 256)
 logits, ``agent_states`` (B, 30, 5) and ``agent_labels`` (B, 30) logits; in the text-decoding
@@ -23,8 +26,30 @@ from s2sim.models.s2vla import losses
 from s2sim.models.s2vla.adapter import PlanningAdapter
 from s2sim.models.s2vla.backbone import Backbone, HFInternVLBackbone, image_tokens
 from s2sim.models.s2vla.config import S2VLAConfig, named_config
-from s2sim.models.s2vla.prompt import TinyTokenizer, parse_trajectory
+from s2sim.models.s2vla.prompt import TinyTokenizer, parse_trajectory, prompt_text, trajectory_text
 from s2sim.models.s2vla.spatial import AgentHead, MapHead, SpatialStream
+from s2sim.models.s2vla.tiling import normalize
+
+
+def pad_left(rows: list[torch.Tensor], pad_id: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Left-padded (B, T) ids and mask: the action queries then follow every prompt directly."""
+    longest = max(len(r) for r in rows)
+    ids = torch.full((len(rows), longest), pad_id, dtype=torch.long)
+    mask = torch.zeros((len(rows), longest), dtype=torch.bool)
+    for i, r in enumerate(rows):
+        ids[i, longest - len(r):] = r
+        mask[i, longest - len(r):] = True
+    return ids, mask
+
+
+def pad_right(rows: list[torch.Tensor], pad_id: int) -> tuple[torch.Tensor, torch.Tensor]:
+    longest = max(len(r) for r in rows)
+    ids = torch.full((len(rows), longest), pad_id, dtype=torch.long)
+    mask = torch.zeros((len(rows), longest), dtype=torch.bool)
+    for i, r in enumerate(rows):
+        ids[i, :len(r)] = r
+        mask[i, :len(r)] = True
+    return ids, mask
 
 
 class S2VLA(nn.Module):
@@ -94,8 +119,32 @@ class S2VLA(nn.Module):
     def _positions(key_mask: torch.Tensor) -> torch.Tensor:
         return (key_mask.long().cumsum(dim=1) - 1).clamp(min=0)
 
-    def forward(self, batch: dict[str, torch.Tensor]) -> dict[str, Any]:
+    def prepare(self, batch: dict[str, Any]) -> dict[str, Any]:
+        """Fills the model's inputs from s2sim training-sample keys where they are missing."""
+        batch = dict(batch)
+        if "pixel_values" not in batch:
+            if "cam_f0_tiles" not in batch:
+                raise KeyError("s2vla: the batch has neither pixel_values nor cam_f0_tiles")
+            batch["pixel_values"] = normalize(batch["cam_f0_tiles"].float())
+        history = batch["ego_history"]
+        if history.dim() == 3:  # (B, 4, 7) samples -> the MLP's (B, 28)
+            batch["ego_history"] = history.reshape(history.shape[0], -1)
+        if "input_ids" not in batch:
+            poses = history.reshape(history.shape[0], -1, 7)[..., :3].double().cpu().numpy()
+            commands = batch["ego_status"][:, 4:8].cpu().numpy()
+            slots = batch["pixel_values"].shape[1] * self.config.tokens_per_tile
+            ids = [torch.tensor(self.tokenizer.encode(prompt_text(p, c, slots)), dtype=torch.long)
+                   for p, c in zip(poses, commands)]
+            batch["input_ids"], batch["attention_mask"] = pad_left(ids, self.tokenizer.pad_id)
+        if not self.config.action_queries and "target_ids" not in batch and "trajectory" in batch:
+            answers = [torch.tensor(self.tokenizer.encode(trajectory_text(t)) + [self.tokenizer.eos_id])
+                       for t in batch["trajectory"].double().cpu().numpy()]
+            batch["target_ids"], batch["target_mask"] = pad_right(answers, self.tokenizer.pad_id)
+        return batch
+
+    def forward(self, batch: dict[str, Any]) -> dict[str, Any]:
         config = self.config
+        batch = self.prepare(batch)
         image, visual_queries = self._vision(batch["pixel_values"])
         embeddings = self._embed_prompt(batch, image)
         prompt_mask = batch["attention_mask"].bool()
@@ -168,10 +217,12 @@ class S2VLA(nn.Module):
 
     # ------------------------------------------------------------------ objective
 
-    def loss(self, batch: dict[str, torch.Tensor], out: dict[str, Any]) -> dict[str, torch.Tensor]:
+    def loss(self, batch: dict[str, Any], out: dict[str, Any]) -> dict[str, torch.Tensor]:
         """Named loss parts; ``total`` is what to minimise (see ``losses``)."""
         config = self.config
         if not config.action_queries:
+            if "target_ids" not in batch and "trajectory" in batch:
+                batch = self.prepare(batch)
             if "text_logits" not in out:
                 raise ValueError("s2vla: the text-decoding loss needs a forward with target_ids (teacher forcing)")
             text = losses.text_cross_entropy(out["text_logits"], batch["target_ids"], batch["target_mask"])
@@ -193,10 +244,26 @@ class S2VLA(nn.Module):
         return parts
 
 
+    def checkpoint_config(self) -> dict[str, Any]:
+        """config.json of a checkpoint of this model (what ``S2VLAAgent`` loads)."""
+        return {
+            "model": "s2vla",
+            "s2vla": self.config.to_dict(),
+            "trajectory_sampling": {"num_poses": self.config.num_poses, "interval_length": self.config.interval_length},
+        }
+
+
 def build_model(config: Union[S2VLAConfig, dict[str, Any], str]) -> S2VLA:
-    """The trainer's entry point: a config object, its dict (checkpoint config.json) or a name."""
+    """The trainer's entry point: a config object, a name (``tiny``, ``internvl3-2b``), the
+    checkpoint's ``s2vla`` dict, or a training config's model section
+    ``{"name": "s2vla-tiny", "ablation": "semantic", <field overrides>}``."""
     if isinstance(config, str):
-        config = named_config(config)
+        config = named_config(config.removeprefix("s2vla-"))
     elif isinstance(config, dict):
-        config = S2VLAConfig.from_dict(config)
+        if "name" in config:
+            section = dict(config)
+            name = str(section.pop("name")).removeprefix("s2vla-")
+            config = named_config(name, str(section.pop("ablation", "full")), **section)
+        else:
+            config = S2VLAConfig.from_dict(config)
     return S2VLA(config)

@@ -103,3 +103,20 @@ def dynamic_tiles(image: Any, min_num: int = 1, max_num: int = 12,
     if len(tiles) > 1:
         tiles.append(_resize_uint8(chw, image_size, image_size))
     return normalize(torch.stack(tiles))
+
+
+def tiles_uint8(image: Any, min_num: int = 1, max_num: int = 12, image_size: int = IMAGE_SIZE,
+                pool: int = 1) -> np.ndarray:
+    """The patches before normalisation, (N, 3, S, S) uint8, for training samples (``cam_f0_tiles``).
+
+    ``pool`` > 1 average-pools them (``tiny`` sees 448 / 4 = 112 px tiles anyway, so its samples
+    can be 16x smaller); normalisation is per-channel affine, so pooling before it is the same
+    up to the uint8 rounding.
+    """
+    tiles = dynamic_tiles(image, min_num, max_num, image_size)
+    mean = torch.tensor(IMAGENET_MEAN).view(3, 1, 1)
+    std = torch.tensor(IMAGENET_STD).view(3, 1, 1)
+    raw = (tiles * std + mean) * 255.0
+    if pool > 1:
+        raw = F.avg_pool2d(raw, pool)
+    return raw.round().clamp(0, 255).to(torch.uint8).numpy()
