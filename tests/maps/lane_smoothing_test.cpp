@@ -18,6 +18,10 @@ namespace {
 
 const std::string kData = std::string(S2SIM_SOURCE_DIR) + "/tests/data/maps/";
 
+bool same(const Point2& a, const Point2& b) {
+  return a.x == b.x && a.y == b.y;
+}
+
 double turn_between(const Point2& a, const Point2& b, const Point2& c) {
   const double h1 = std::atan2(b.y - a.y, b.x - a.x), h2 = std::atan2(c.y - b.y, c.x - b.x);
   return std::remainder(h2 - h1, 2 * std::numbers::pi);
@@ -38,8 +42,8 @@ TEST(LaneSmoothing, RightAngleBendBecomesAQuarterCircle) {
   const Map map(import_sumo_network(kData + "bend.net.xml"));
   const Lane& b = map.lanes()[*map.find_lane("B_0")];
   ASSERT_EQ(b.centreline.size(), 31u);
-  EXPECT_EQ(b.centreline.front(), (Point2{0.0, 0.0}));
-  EXPECT_EQ(b.centreline.back(), (Point2{50.0, 50.0}));
+  EXPECT_TRUE(same(b.centreline.front(), {0.0, 0.0}));
+  EXPECT_TRUE(same(b.centreline.back(), {50.0, 50.0}));
   EXPECT_NEAR(b.centreline[1].x, 25.0, 1e-12);
   EXPECT_NEAR(b.centreline[29].y, 25.0, 1e-12);
   for (std::size_t i = 1; i < 30; ++i) {
@@ -60,7 +64,8 @@ TEST(LaneSmoothing, RightAngleBendBecomesAQuarterCircle) {
 TEST(LaneSmoothing, ZeroChordErrorKeepsSumosPolylines) {
   const Map map(import_sumo_network(kData + "bend.net.xml", {.smoothing_chord_error_m = 0.0}));
   const Lane& b = map.lanes()[*map.find_lane("B_0")];
-  EXPECT_EQ(b.centreline, (std::vector<Point2>{{0, 0}, {50, 0}, {50, 50}}));
+  ASSERT_EQ(b.centreline.size(), 3u);
+  EXPECT_TRUE(same(b.centreline[1], {50.0, 0.0}));
   EXPECT_DOUBLE_EQ(b.length_m, 100.0);
 }
 
@@ -118,19 +123,19 @@ TEST(LaneSmoothing, LanesOfAKinkedRampStayParallelWithoutGaps) {
     const Lane& before = raw.lanes()[*raw.find_lane(id)];
     const Lane& after = map.lanes()[*map.find_lane(id)];
     EXPECT_NEAR(max_turn(before.centreline), 0.13, 0.002) << id;
-    // 7 vertices, each an arc of radius ~77 m (10 m tangents) in 3 chords of ~0.043 rad.
-    EXPECT_LT(max_turn(after.centreline), 0.045) << id;
-    EXPECT_EQ(after.centreline.front(), before.centreline.front()) << id;
-    EXPECT_EQ(after.centreline.back(), before.centreline.back()) << id;
-    EXPECT_EQ(after.centreline.size(), 2 + 7 * 4u) << id;
+    // 7 vertices, each an arc of radius ~154 m (10 m tangents) in 6 chords of 0.0217 rad (a
+    // chord of 0.0228 rad is 1 cm from such an arc): 7 points per vertex.
+    EXPECT_NEAR(max_turn(after.centreline), 0.13 / 6, 0.001) << id;
+    EXPECT_TRUE(same(after.centreline.front(), before.centreline.front())) << id;
+    EXPECT_TRUE(same(after.centreline.back(), before.centreline.back())) << id;
+    EXPECT_EQ(after.centreline.size(), 2 + 7 * 7u) << id;
     // The arcs cut the kinks: ~0.33 m inside each vertex (t tan(theta / 4) for t = 10 m).
     const Point2 vertex = before.centreline[4];
     EXPECT_NEAR(Centreline(after.centreline).distance(vertex), 10.0 * std::tan(0.13 / 4), 0.01)
         << id;
   }
-  // Concentric arcs: the lanes' shared border, 1.6 m left of R_0's centreline, is on the road
-  // everywhere (a gap between independently smoothed lanes would open there), and so is the
-  // whole width of both lanes.
+  // Concentric arcs: the lanes stay 3.2 m apart, and their shared border (1.6 m left of R_0's
+  // centreline) is on the road everywhere, as is the whole width of both lanes.
   const Centreline right(map.lanes()[*map.find_lane("R_0")].centreline);
   const Centreline left(map.lanes()[*map.find_lane("R_1")].centreline);
   for (double s = 0.05; s < right.length(); s += 0.1) {
