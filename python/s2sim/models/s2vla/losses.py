@@ -30,9 +30,8 @@ def smoothness(poses: torch.Tensor, interval_s: float) -> torch.Tensor:
     velocity = xy.diff(dim=1) / interval_s
     acceleration = velocity.diff(dim=1) / interval_s
     jerk = acceleration.diff(dim=1) / interval_s
-    zero = torch.zeros((), dtype=poses.dtype)
-    return (F.smooth_l1_loss(acceleration, zero.expand_as(acceleration))
-            + F.smooth_l1_loss(jerk, zero.expand_as(jerk)))
+    return (F.smooth_l1_loss(acceleration, torch.zeros_like(acceleration))
+            + F.smooth_l1_loss(jerk, torch.zeros_like(jerk)))
 
 
 def map_cross_entropy(logits: torch.Tensor, target: torch.Tensor, class_weights: torch.Tensor) -> torch.Tensor:
@@ -49,7 +48,7 @@ def match_agents(boxes: torch.Tensor, logits: torch.Tensor, target_boxes: torch.
         cls = F.softplus(-logits)[:, None].expand_as(l1)  # BCE(logit, 1)
         cost = (lambda_reg * l1 + lambda_cls * cls).double().cpu().numpy()
     rows, cols = linear_sum_assignment(cost)
-    return torch.from_numpy(rows), torch.from_numpy(cols)
+    return torch.from_numpy(rows).to(boxes.device), torch.from_numpy(cols).to(boxes.device)
 
 
 def agent_losses(boxes: torch.Tensor, logits: torch.Tensor, target_states: torch.Tensor,

@@ -135,11 +135,15 @@ class S2VLA(nn.Module):
             slots = batch["pixel_values"].shape[1] * self.config.tokens_per_tile
             ids = [torch.tensor(self.tokenizer.encode(prompt_text(p, c, slots)), dtype=torch.long)
                    for p, c in zip(poses, commands)]
-            batch["input_ids"], batch["attention_mask"] = pad_left(ids, self.tokenizer.pad_id)
+            device = batch["pixel_values"].device
+            ids_padded, mask = pad_left(ids, self.tokenizer.pad_id)
+            batch["input_ids"], batch["attention_mask"] = ids_padded.to(device), mask.to(device)
         if not self.config.action_queries and "target_ids" not in batch and "trajectory" in batch:
             answers = [torch.tensor(self.tokenizer.encode(trajectory_text(t)) + [self.tokenizer.eos_id])
                        for t in batch["trajectory"].double().cpu().numpy()]
-            batch["target_ids"], batch["target_mask"] = pad_right(answers, self.tokenizer.pad_id)
+            target_ids, target_mask = pad_right(answers, self.tokenizer.pad_id)
+            device = batch["trajectory"].device
+            batch["target_ids"], batch["target_mask"] = target_ids.to(device), target_mask.to(device)
         return batch
 
     def forward(self, batch: dict[str, Any]) -> dict[str, Any]:
@@ -153,7 +157,8 @@ class S2VLA(nn.Module):
         if not config.action_queries:
             return self._text_forward(batch, embeddings, prompt_mask)
         queries = self.action_queries.to(embeddings.dtype).expand(b, -1, -1)
-        key_mask = torch.cat([prompt_mask, torch.ones(b, queries.shape[1], dtype=torch.bool)], dim=1)
+        key_mask = torch.cat([prompt_mask, torch.ones(b, queries.shape[1], dtype=torch.bool, device=prompt_mask.device)],
+                             dim=1)
         hidden, _ = language(torch.cat([embeddings, queries], dim=1), key_mask, self._positions(key_mask))
         e_ego = self.ego(batch["ego_history"].float())[:, None]
         v_sem = [hidden[layer][:, :t].float() for layer in config.tap_layers]
@@ -195,7 +200,8 @@ class S2VLA(nn.Module):
         hidden, cache = language(embeddings, key_mask, positions)
         last = positions[:, -1:]
         generated: list[torch.Tensor] = []
-        done = torch.zeros(b, dtype=torch.bool)
+        device = key_mask.device
+        done = torch.zeros(b, dtype=torch.bool, device=device)
         for _ in range(self.config.text_max_new_tokens):
             token = language.logits(hidden[-1][:, -1]).argmax(dim=-1)
             token = torch.where(done, torch.full_like(token, self.tokenizer.pad_id), token)
@@ -203,16 +209,16 @@ class S2VLA(nn.Module):
             done |= token == self.tokenizer.eos_id
             if bool(done.all()):
                 break
-            key_mask = torch.cat([key_mask, torch.ones(b, 1, dtype=torch.bool)], dim=1)
+            key_mask = torch.cat([key_mask, torch.ones(b, 1, dtype=torch.bool, device=device)], dim=1)
             last = last + 1
             hidden, cache = language(language.embed_tokens(token[:, None]), key_mask, last, cache)
-        ids = torch.stack(generated, dim=1) if generated else torch.zeros(b, 0, dtype=torch.long)
+        ids = torch.stack(generated, dim=1).cpu() if generated else torch.zeros(b, 0, dtype=torch.long)
         texts = [self.tokenizer.decode(row.tolist()) for row in ids]
         parsed = [parse_trajectory(text, self.config.num_poses) for text in texts]
         return {
             "text": texts,
             "text_complete": [complete for _, complete in parsed],
-            "trajectory": torch.from_numpy(np.stack([poses for poses, _ in parsed])),
+            "trajectory": torch.from_numpy(np.stack([poses for poses, _ in parsed])).to(device),
         }
 
     # ------------------------------------------------------------------ objective

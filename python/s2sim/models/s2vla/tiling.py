@@ -80,8 +80,8 @@ def _resize_uint8(image_chw: torch.Tensor, height: int, width: int) -> torch.Ten
 
 def normalize(tiles_0_255: torch.Tensor) -> torch.Tensor:
     """ImageNet normalisation of (..., 3, H, W) values in 0..255 (ToTensor + Normalize)."""
-    mean = torch.tensor(IMAGENET_MEAN, dtype=torch.float32).view(3, 1, 1)
-    std = torch.tensor(IMAGENET_STD, dtype=torch.float32).view(3, 1, 1)
+    mean = torch.tensor(IMAGENET_MEAN, dtype=torch.float32, device=tiles_0_255.device).view(3, 1, 1)
+    std = torch.tensor(IMAGENET_STD, dtype=torch.float32, device=tiles_0_255.device).view(3, 1, 1)
     return (tiles_0_255 / 255.0 - mean) / std
 
 
