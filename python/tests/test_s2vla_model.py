@@ -178,7 +178,8 @@ def test_agent_end_to_end_checkpoint_and_serving(tmp_path: Path, start_server: A
     agent = S2VLAAgent(checkpoint=str(tmp_path / "ckpt"))
     assert agent.name() == "s2vla" and agent.max_batch() == 4 and agent.checkpoint() == checkpoint
     sensors = agent.get_sensor_config()
-    assert sensors.camera_frames("cam_f0") == [3] and sensors.camera_frames("cam_l0") == [] and sensors.lidar_frames() == []
+    assert sensors.camera_frames("cam_f0") == [3] and sensors.camera_frames("cam_l0") == []
+    assert sensors.lidar_frames() == [] and sensors.targets == []
     with_camera = make_input(with_sensors=True)
     results = agent.compute_trajectories([with_camera, make_input()])
     trajectory = results[0]

@@ -157,7 +157,7 @@ def test_map_cross_entropy_weights_and_smoothness() -> None:
 def test_config_switches_and_validation() -> None:
     assert [with_ablation(S2VLAConfig(), a).ablation for a in ("text", "semantic", "spatial", "full")] == [
         "text", "semantic", "spatial", "full"]
-    assert (named_config("tiny", "semantic").spatial_stream, named_config("tiny", "spatial").aux_heads) == (False, False)
+    assert not named_config("tiny", "semantic").spatial_stream and not named_config("tiny", "spatial").aux_heads
     big = named_config("internvl3-2b")
     assert (big.tokens_per_tile, big.llm_dim, big.llm_layers, big.vit_dim, big.grid_side) == (256, 1536, 28, 1024, 24)
     assert named_config("tiny").tokens_per_tile == 16

@@ -157,7 +157,8 @@ class LanguageModel(nn.Module):
         total = key_mask.shape[1]
         causal = torch.ones(t, total, dtype=torch.bool, device=embeddings.device).tril(total - t)
         allowed = causal[None] & key_mask[:, None, :]
-        bias = torch.zeros(allowed.shape, dtype=embeddings.dtype, device=embeddings.device).masked_fill_(~allowed, torch.finfo(embeddings.dtype).min)
+        bias = torch.zeros(allowed.shape, dtype=embeddings.dtype, device=embeddings.device)
+        bias.masked_fill_(~allowed, torch.finfo(embeddings.dtype).min)
         heads = self.layers[0].heads if len(self.layers) else 1
         bias = bias.repeat_interleave(heads, dim=0) if heads > 1 else bias
         x = embeddings + self.position(positions.clamp(max=self.position.num_embeddings - 1))

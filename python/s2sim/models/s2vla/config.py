@@ -116,7 +116,8 @@ class S2VLAConfig:
                              f"{self.num_patches * self.num_visual_queries} is not a square grid")
         side = self.image_size // max(self.vit_pool, 1)
         if side % self.vit_patch or (side // self.vit_patch) % 2:
-            raise ValueError(f"{where}: a {side} px tile does not split into an even grid of {self.vit_patch} px patches")
+            raise ValueError(f"{where}: a {side} px tile does not split into an even grid of "
+                             f"{self.vit_patch} px patches")
         if not self.tap_layers or min(self.tap_layers) < 1 or max(self.tap_layers) > self.llm_layers:
             raise ValueError(f"{where}: tap_layers {self.tap_layers} must lie in 1..{self.llm_layers}")
         if len(self.map_class_weights) != self.bev_classes:

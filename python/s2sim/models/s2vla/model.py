@@ -157,8 +157,8 @@ class S2VLA(nn.Module):
         if not config.action_queries:
             return self._text_forward(batch, embeddings, prompt_mask)
         queries = self.action_queries.to(embeddings.dtype).expand(b, -1, -1)
-        key_mask = torch.cat([prompt_mask, torch.ones(b, queries.shape[1], dtype=torch.bool, device=prompt_mask.device)],
-                             dim=1)
+        query_mask = torch.ones(b, queries.shape[1], dtype=torch.bool, device=prompt_mask.device)
+        key_mask = torch.cat([prompt_mask, query_mask], dim=1)
         hidden, _ = language(torch.cat([embeddings, queries], dim=1), key_mask, self._positions(key_mask))
         e_ego = self.ego(batch["ego_history"].float())[:, None]
         v_sem = [hidden[layer][:, :t].float() for layer in config.tap_layers]
