@@ -2,9 +2,9 @@
 
 Config (string values, as ``--policy-config`` sends them): ``checkpoint=PATH`` (required) and
 ``inputs=targets|sensors``. With ``targets`` (the default) s2sim renders the stitched camera and
-the LiDAR histogram itself (0.8 MB per observation on the wire); with ``sensors`` it sends
+the LiDAR histogram itself (about 1 MB per observation on the wire); with ``sensors`` it sends
 cam_l0, cam_f0, cam_r0 and the cloud of the current frame, as NAVSIM's agent asks for, and the
-features are built here (about 19 MB per observation). Both give the same features.
+features are built here (about 20 MB per observation). Both give the same features.
 """
 
 from __future__ import annotations
