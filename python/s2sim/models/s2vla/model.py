@@ -202,12 +202,12 @@ class S2VLA(nn.Module):
         generated: list[torch.Tensor] = []
         device = key_mask.device
         done = torch.zeros(b, dtype=torch.bool, device=device)
-        for _ in range(self.config.text_max_new_tokens):
+        for step in range(self.config.text_max_new_tokens):
             token = language.logits(hidden[-1][:, -1]).argmax(dim=-1)
             token = torch.where(done, torch.full_like(token, self.tokenizer.pad_id), token)
             generated.append(token)
             done |= token == self.tokenizer.eos_id
-            if bool(done.all()):
+            if bool(done.all()) or step + 1 == self.config.text_max_new_tokens:
                 break
             key_mask = torch.cat([key_mask, torch.ones(b, 1, dtype=torch.bool, device=device)], dim=1)
             last = last + 1
