@@ -250,3 +250,24 @@ def test_trainer_contract_on_s2sim_training_samples() -> None:
     config = model.checkpoint_config()
     assert config["model"] == "s2vla" and config["s2vla"]["llm_layers"] == 4
     assert config["trajectory_sampling"] == {"num_poses": 8, "interval_length": 0.5}
+
+
+def test_frozen_backbone_with_lora_trains_only_adapters_and_s2vla_modules() -> None:
+    torch.manual_seed(0)
+    plain = small_tiny("semantic")
+    torch.manual_seed(0)
+    staged = S2VLA(replace(plain.config, freeze_backbone=True, lora_rank=8, lora_alpha=16.0))
+    # 4 layers x (qkv, out) adapters; fresh adapters (B = 0) leave the function unchanged.
+    adapters = [n for n in staged.state_dict() if n.endswith("lora_a")]
+    assert len(adapters) == 8 and adapters[0] == "backbone.language.layers.0.qkv.lora_a"
+    missing = staged.load_state_dict(plain.state_dict(), strict=False).missing_keys
+    assert sorted(missing) == sorted(n for n in staged.state_dict() if "lora_" in n)
+    batch = synthetic_batch(plain, batch=1)
+    with torch.no_grad():
+        torch.testing.assert_close(staged(batch)["trajectory"], plain(batch)["trajectory"])
+    trainable = {n for n, p in staged.named_parameters() if p.requires_grad}
+    assert all("lora_" in n for n in trainable if n.startswith("backbone."))
+    assert {"action_queries", "adapter.tokens"} <= trainable and "backbone.language.tokens.weight" not in trainable
+    staged.loss(batch, staged(batch))["total"].backward()
+    assert staged.backbone.vision.patch.weight.grad is None
+    assert staged.backbone.language.layers[0].qkv.lora_b.grad is not None

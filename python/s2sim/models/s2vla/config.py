@@ -89,6 +89,10 @@ class S2VLAConfig:
     lambda_reg: float = 1.0
     lambda_cls: float = 1.0
     text_max_new_tokens: int = 200
+    # the paper's second training stage: backbone frozen, LoRA r 8 / alpha 16 on the LLM
+    freeze_backbone: bool = False
+    lora_rank: int = 0  # 0: no adapters
+    lora_alpha: float = 16.0
 
     @property
     def ablation(self) -> str:

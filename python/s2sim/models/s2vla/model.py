@@ -26,6 +26,7 @@ from s2sim.models.s2vla import losses
 from s2sim.models.s2vla.adapter import PlanningAdapter
 from s2sim.models.s2vla.backbone import Backbone, HFInternVLBackbone, image_tokens
 from s2sim.models.s2vla.config import S2VLAConfig, named_config
+from s2sim.models.s2vla.lora import add_lora, freeze
 from s2sim.models.s2vla.prompt import TinyTokenizer, parse_trajectory, prompt_text, trajectory_text
 from s2sim.models.s2vla.spatial import AgentHead, MapHead, SpatialStream
 from s2sim.models.s2vla.tiling import normalize
@@ -62,6 +63,10 @@ class S2VLA(nn.Module):
         else:
             self.tokenizer = TinyTokenizer()
             self.backbone = Backbone(config, self.tokenizer.vocab_size)
+        if config.freeze_backbone:
+            freeze(self.backbone)
+        if config.lora_rank:
+            add_lora(self.backbone.language, config.lora_rank, config.lora_alpha)
         vit_dim = self.backbone.vision.dim
         llm_dim = self.backbone.language.dim
         if max(config.tap_layers) > self.backbone.language.num_layers:
