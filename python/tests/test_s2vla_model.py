@@ -271,3 +271,30 @@ def test_frozen_backbone_with_lora_trains_only_adapters_and_s2vla_modules() -> N
     staged.loss(batch, staged(batch))["total"].backward()
     assert staged.backbone.vision.patch.weight.grad is None
     assert staged.backbone.language.layers[0].qkv.lora_b.grad is not None
+
+
+def test_training_stages_two_and_three(tmp_path: Path) -> None:
+    from s2sim.checkpoint import save_checkpoint
+
+    small = {"llm_layers": 4, "tap_layers": [1, 2, 3, 4], "vit_layers": 1, "llm_dim": 32, "llm_attn_dim": 32,
+             "llm_mlp_dim": 64, "spatial_dim": 32, "adapter_dim": 32, "adapter_ffn": 64, "map_channels": [8, 8, 8]}
+    torch.manual_seed(0)
+    stage2 = build_model({"name": "s2vla-tiny", "freeze_backbone": True, "lora_rank": 8, "spatial_refinement": False,
+                          **small})
+    batch = synthetic_batch(stage2, batch=1)
+    with torch.no_grad():
+        stage2.adapter.blocks[0].mhca_vis.out_proj.bias.add_(5.0)  # bypassed: no effect in stage 2
+        before = stage2(batch)["trajectory"]
+    save_checkpoint(tmp_path / "stage2", stage2.state_dict(), stage2.checkpoint_config())
+    stage3 = build_model({"name": "s2vla-tiny", "lora_rank": 8, "trainable": "spatial_refinement",
+                          "init_from": str(tmp_path / "stage2"), **small})
+    trainable = sorted({n.split(".")[0] if not n.startswith("adapter") else n.split(".")[3]
+                        for n, p in stage3.named_parameters() if p.requires_grad})
+    assert trainable == ["mhca_vis", "norm_fuse", "to_adapter"]
+    with torch.no_grad():
+        after = stage3(batch)["trajectory"]
+    assert float((after - before).abs().max()) > 1e-3  # the refinement is back in the graph
+    with pytest.raises(CheckpointError, match="weights do not fit this model"):
+        build_model({"name": "s2vla-tiny", "init_from": str(tmp_path / "stage2")})
+    with pytest.raises(ValueError, match="trainable 'spatial_refinement' needs spatial_stream"):
+        build_model({"name": "s2vla-tiny", "ablation": "semantic", "trainable": "spatial_refinement"})

@@ -49,9 +49,7 @@ class AdapterBlock(nn.Module):
         p_sa, _ = self.mhsa(q, q, q, need_weights=False)
         p_fuse = p + self.fuse(torch.cat([torch.tanh(self.gate) * p_raw, p_ego, p_sa], dim=-1))
         p_vis = p_fuse
-        if self.spatial:
-            if v_spatial is None:
-                raise ValueError("AdapterBlock: the spatial refinement needs V_spatial")
+        if self.spatial and v_spatial is not None:  # None: refinement bypassed (training stage 2)
             p_vis = p_fuse + self.mhca_vis(self.norm_fuse(p_fuse), v_spatial, v_spatial, need_weights=False)[0]
         return p_vis + self.ffn(self.norm_ffn(p_vis))
 

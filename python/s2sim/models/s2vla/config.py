@@ -89,10 +89,13 @@ class S2VLAConfig:
     lambda_reg: float = 1.0
     lambda_cls: float = 1.0
     text_max_new_tokens: int = 200
-    # the paper's second training stage: backbone frozen, LoRA r 8 / alpha 16 on the LLM
+    # the paper's training stages. Stage 2: backbone frozen, LoRA r 8 / alpha 16 on the LLM, the
+    # adapter without its spatial refinement; stage 3: only the spatial refinement trains.
     freeze_backbone: bool = False
     lora_rank: int = 0  # 0: no adapters
     lora_alpha: float = 16.0
+    spatial_refinement: bool = True  # False: the adapter skips MHCA3 (V_spatial decoupled)
+    trainable: str = "all"  # "all" or "spatial_refinement" (MHCA3, its norm, the V_spatial projection)
 
     @property
     def ablation(self) -> str:
@@ -124,6 +127,10 @@ class S2VLAConfig:
                              f"{self.vit_patch} px patches")
         if not self.tap_layers or min(self.tap_layers) < 1 or max(self.tap_layers) > self.llm_layers:
             raise ValueError(f"{where}: tap_layers {self.tap_layers} must lie in 1..{self.llm_layers}")
+        if self.trainable not in ("all", "spatial_refinement"):
+            raise ValueError(f"{where}: trainable '{self.trainable}' is not 'all' or 'spatial_refinement'")
+        if self.trainable == "spatial_refinement" and not (self.spatial_stream and self.spatial_refinement):
+            raise ValueError(f"{where}: trainable 'spatial_refinement' needs spatial_stream and spatial_refinement")
         if len(self.map_class_weights) != self.bev_classes:
             raise ValueError(f"{where}: map_class_weights has {len(self.map_class_weights)} values, "
                              f"bev_classes is {self.bev_classes}")

@@ -84,6 +84,12 @@ class S2VLA(nn.Module):
         if config.aux_heads:
             self.map_head = MapHead(config)
             self.agent_head = AgentHead(config)
+        if config.trainable == "spatial_refinement":
+            refinement = ("adapter.blocks.", "to_adapter.")
+            for name, parameter in self.named_parameters():
+                keep = name.startswith("to_adapter.") or (
+                    name.startswith(refinement[0]) and (".mhca_vis." in name or ".norm_fuse." in name))
+                parameter.requires_grad_(keep)
         self.register_buffer("map_class_weights", torch.tensor(config.map_class_weights, dtype=torch.float32),
                              persistent=False)
 
@@ -178,7 +184,8 @@ class S2VLA(nn.Module):
             if config.aux_heads:
                 out["bev_semantic"] = self.map_head(v)
                 out["agent_states"], out["agent_labels"] = self.agent_head(v)
-        out["trajectory"] = self.adapter(v_sem, ~prompt_mask, e_mem, v_spatial)
+        refine = v_spatial if config.spatial_refinement else None
+        out["trajectory"] = self.adapter(v_sem, ~prompt_mask, e_mem, refine)
         return out
 
     # ------------------------------------------------------------------ text-decoding baseline
@@ -274,7 +281,26 @@ def build_model(config: Union[S2VLAConfig, dict[str, Any], str]) -> S2VLA:
         if "name" in config:
             section = dict(config)
             name = str(section.pop("name")).removeprefix("s2vla-")
-            config = named_config(name, str(section.pop("ablation", "full")), **section)
-        else:
-            config = S2VLAConfig.from_dict(config)
+            init_from = section.pop("init_from", None)
+            model = S2VLA(named_config(name, str(section.pop("ablation", "full")), **section))
+            if init_from:
+                load_weights(model, str(init_from))
+            return model
+        config = S2VLAConfig.from_dict(config)
     return S2VLA(config)
+
+
+def load_weights(model: S2VLA, checkpoint_path: str) -> None:
+    """Starts from an earlier checkpoint's weights (the next training stage); only LoRA adapters
+    the checkpoint lacks may be missing."""
+    from s2sim.checkpoint import CheckpointError, load_checkpoint  # noqa: PLC0415
+
+    state_dict, _, checkpoint = load_checkpoint(checkpoint_path)
+    try:
+        result = model.load_state_dict(state_dict, strict=False)
+    except RuntimeError as error:  # shape mismatches
+        raise CheckpointError(f"{checkpoint.path}: weights do not fit this model: {error}") from error
+    missing = [k for k in result.missing_keys if ".lora_" not in k]
+    if missing or result.unexpected_keys:
+        raise CheckpointError(f"{checkpoint.path}: weights do not fit this model: missing {missing[:5]}, "
+                              f"unexpected {result.unexpected_keys[:5]}")
