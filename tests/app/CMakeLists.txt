@@ -24,6 +24,14 @@ s2sim_test(test_app_score_split
 target_compile_definitions(test_app_score_split PRIVATE S2SIM_BINARY="$<TARGET_FILE:s2sim>")
 add_dependencies(test_app_score_split s2sim)
 
+# Every scene of a small split on the four bundled maps and LuST exported and scored back.
+s2sim_test(test_app_export_every_map
+  SOURCES
+    export_case_every_map_cli_test.cpp
+  LIBS s2sim_scoring s2sim_scenarios nlohmann_json::nlohmann_json
+  LABELS e2e slow)
+add_dependencies(test_app_export_every_map s2sim)
+
 s2sim_test(test_app_eval
   SOURCES
     eval_cli_test.cpp
