@@ -29,7 +29,7 @@ s2sim_test(test_app_export_every_map
   SOURCES
     export_case_every_map_cli_test.cpp
   LIBS s2sim_scoring s2sim_scenarios nlohmann_json::nlohmann_json
-  LABELS e2e slow)
+  LABELS slow)
 add_dependencies(test_app_export_every_map s2sim)
 
 s2sim_test(test_app_eval
