@@ -111,12 +111,17 @@ def test_internvl3_2b_interface_shapes_with_a_shallow_standin() -> None:
     assert model.action_queries.shape == (64, 1536) and model.visual_queries.shape == (64, 1024)
     batch = synthetic_batch(model, batch=1, text_tokens=8)
     taps: list[tuple[int, ...]] = []
-    hook = language.register_forward_hook(lambda m, i, o: taps.extend(tuple(o[0][l].shape) for l in config.tap_layers))
+    shapes: dict[str, tuple[int, ...]] = {}
+    hooks = [
+        language.register_forward_hook(lambda m, i, o: taps.extend(tuple(o[0][l].shape) for l in config.tap_layers)),
+        model.backbone.projector.register_forward_hook(lambda m, i, o: shapes.update(image=tuple(o.shape))),
+        model.spatial.register_forward_hook(lambda m, i, o: shapes.update(queries=tuple(i[0].shape))),
+    ]
     with torch.no_grad():
-        image, queries = model._vision(batch["pixel_values"])
         out = model(batch)
-    hook.remove()
-    assert image.shape == (1, 2304, 1536) and queries.shape == (1, 576, 1024)
+    for hook in hooks:
+        hook.remove()
+    assert shapes == {"image": (9, 256, 1536), "queries": (1, 576, 1024)}  # 2,304 image tokens
     assert taps == [(1, 2304 + 8 + 64, 1536)] * 6  # prompt (image + text) and 64 action queries
     assert out["trajectory"].shape == (1, 8, 3)
     assert out["bev_semantic"].shape == (1, 7, 128, 256) and out["agent_states"].shape == (1, 30, 5)

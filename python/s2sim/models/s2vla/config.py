@@ -165,9 +165,9 @@ def internvl3_2b_config(ablation: str = "full", internvl_path: str = "") -> S2VL
     """InternVL3-2B's dimensions; the real backbone when ``internvl_path`` names its checkpoint."""
     config = S2VLAConfig(
         backbone="internvl3-2b", internvl_path=internvl_path,
-        vit_pool=1, vit_patch=14, vit_dim=1024, vit_layers=1, vit_heads=1, vit_attn_dim=8, vit_mlp_dim=8,
+        vit_pool=1, vit_patch=14, vit_dim=1024, vit_layers=1, vit_heads=1, vit_attn_dim=4, vit_mlp_dim=4,
         projector_rank=16,
-        llm_dim=1536, llm_layers=28, llm_heads=1, llm_attn_dim=8, llm_mlp_dim=8, llm_max_positions=4096,
+        llm_dim=1536, llm_layers=28, llm_heads=1, llm_attn_dim=4, llm_mlp_dim=4, llm_max_positions=4096,
         spatial_dim=256, spatial_layers=2, spatial_heads=8, map_channels=[128, 64, 32],
         agent_layers=3, adapter_dim=512, adapter_heads=8, adapter_ffn=2048,
     )
