@@ -13,8 +13,10 @@ constexpr double kMinTurnRad = 1e-6;
 // (SUMO's 0.01 m rounding makes them differ slightly).
 constexpr double kParallelTurnRad = 0.02;
 // Chords turn by at most this much, so that headings taken from consecutive points (nuPlan's
-// forward differences) change smoothly even on tight arcs where the chord error allows more.
-constexpr double kMaxChordTurnRad = 0.1;
+// forward differences) also change in small steps on tight arcs, where the chord error alone
+// allows large ones (SUMO's connectors kink up to ~0.4 rad). Not less: every point costs import
+// time in the exact unions (LuST: 2.2x the points of SUMO's shapes).
+constexpr double kMaxChordTurnRad = 0.25;
 // Points closer than this are one point (arcs that meet at a segment's midpoint).
 constexpr double kSamePoint_m = 1e-6;
 

@@ -37,20 +37,20 @@ double max_turn(const std::vector<Point2>& line) {
 
 TEST(LaneSmoothing, RightAngleBendBecomesAQuarterCircle) {
   // B_0: (0,0) -> (50,0) -> (50,50). The arc may use half of each 50 m segment: radius 25 m
-  // about (25, 25); chords within 1 cm of it need 2 acos(1 - 0.01/25) = 0.0566 rad, so 28
-  // chords of pi/56.
+  // about (25, 25); chords within 3 cm of it turn at most 2 acos(1 - 0.03/25) = 0.098 rad, so
+  // 17 chords of pi/34.
   const Map map(import_sumo_network(kData + "bend.net.xml"));
   const Lane& b = map.lanes()[*map.find_lane("B_0")];
-  ASSERT_EQ(b.centreline.size(), 31u);
+  ASSERT_EQ(b.centreline.size(), 20u);
   EXPECT_TRUE(same(b.centreline.front(), {0.0, 0.0}));
   EXPECT_TRUE(same(b.centreline.back(), {50.0, 50.0}));
   EXPECT_NEAR(b.centreline[1].x, 25.0, 1e-12);
-  EXPECT_NEAR(b.centreline[29].y, 25.0, 1e-12);
-  for (std::size_t i = 1; i < 30; ++i) {
+  EXPECT_NEAR(b.centreline[18].y, 25.0, 1e-12);
+  for (std::size_t i = 1; i < 19; ++i) {
     EXPECT_NEAR(std::hypot(b.centreline[i].x - 25.0, b.centreline[i].y - 25.0), 25.0, 1e-9) << i;
   }
-  EXPECT_NEAR(max_turn(b.centreline), std::numbers::pi / 56, 1e-9);
-  const double chords = 28 * 2 * 25.0 * std::sin(std::numbers::pi / 112);
+  EXPECT_NEAR(max_turn(b.centreline), std::numbers::pi / 34, 1e-9);
+  const double chords = 17 * 2 * 25.0 * std::sin(std::numbers::pi / 68);
   EXPECT_NEAR(b.length_m, 50.0 + chords, 1e-9);  // was 100 m on the polyline
   // The lane's area follows the arc: the old outer corner is off the road, the arc's outer edge
   // (radius 26.6 m) and its inner edge (23.4 m) are just inside.
@@ -123,12 +123,12 @@ TEST(LaneSmoothing, LanesOfAKinkedRampStayParallelWithoutGaps) {
     const Lane& before = raw.lanes()[*raw.find_lane(id)];
     const Lane& after = map.lanes()[*map.find_lane(id)];
     EXPECT_NEAR(max_turn(before.centreline), 0.13, 0.002) << id;
-    // 7 vertices, each an arc of radius ~154 m (10 m tangents) in 6 chords of 0.0217 rad (a
-    // chord of 0.0228 rad is 1 cm from such an arc): 7 points per vertex.
-    EXPECT_NEAR(max_turn(after.centreline), 0.13 / 6, 0.001) << id;
+    // 7 vertices, each an arc of radius ~154 m (10 m tangents) in 4 chords of 0.0325 rad (a
+    // chord of 0.0395 rad is 3 cm from such an arc): 5 points per vertex.
+    EXPECT_NEAR(max_turn(after.centreline), 0.13 / 4, 0.001) << id;
     EXPECT_TRUE(same(after.centreline.front(), before.centreline.front())) << id;
     EXPECT_TRUE(same(after.centreline.back(), before.centreline.back())) << id;
-    EXPECT_EQ(after.centreline.size(), 2 + 7 * 7u) << id;
+    EXPECT_EQ(after.centreline.size(), 2 + 7 * 5u) << id;
     // The arcs cut the kinks: ~0.33 m inside each vertex (t tan(theta / 4) for t = 10 m).
     const Point2 vertex = before.centreline[4];
     EXPECT_NEAR(Centreline(after.centreline).distance(vertex), 10.0 * std::tan(0.13 / 4), 0.01)

@@ -38,7 +38,7 @@ struct ImportOptions {
   // road lane becomes a circular arc (within half of each of its segments, so lane ends stay),
   // drawn as chords at most this far from the arc; the lane's area and baseline both follow it.
   // 0 keeps SUMO's polylines.
-  double smoothing_chord_error_m = 0.01;
+  double smoothing_chord_error_m = 0.03;
   // Files larger than this (decompressed) are an InputError naming the file and the bound.
   std::size_t max_file_bytes = kMaxMapFileBytes;
 };
