@@ -440,18 +440,35 @@ struct SceneMapTable {
 };
 
 SceneMapTable load_maps(scoring::SceneMaps& maps,
-                        const std::vector<scenarios::SceneSummary>& scenes,
+                        const std::vector<scenarios::SceneSummary>& scenes, int jobs,
                         spdlog::logger* log = nullptr) {
-  SceneMapTable table;
+  // Distinct maps in scene order, loaded side by side (each builds its own polygon index); the
+  // table and the warnings follow that order, whatever finished first.
+  std::vector<std::string> names;
   for (const auto& s : scenes) {
-    if (table.loaded.count(s.map_name) || table.errors.count(s.map_name)) continue;
-    try {
-      table.loaded.emplace(s.map_name, &maps.get(s.map_name));
-    } catch (const InputError& e) {
-      table.errors.emplace(s.map_name, e.what());
-      if (log)
-        log->warn("map {} cannot be loaded, its scenes are invalid: {}", s.map_name, e.what());
+    if (std::find(names.begin(), names.end(), s.map_name) == names.end())
+      names.push_back(s.map_name);
+  }
+  std::vector<const maps::Map*> loaded(names.size(), nullptr);
+  std::vector<std::string> errors(names.size());
+  tbb::task_arena arena(jobs);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, names.size(), [&](std::size_t i) {
+      try {
+        loaded[i] = &maps.get(names[i]);
+      } catch (const InputError& e) {
+        errors[i] = e.what();
+      }
+    });
+  });
+  SceneMapTable table;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (loaded[i]) {
+      table.loaded.emplace(names[i], loaded[i]);
+      continue;
     }
+    table.errors.emplace(names[i], errors[i]);
+    if (log) log->warn("map {} cannot be loaded, its scenes are invalid: {}", names[i], errors[i]);
   }
   return table;
 }
@@ -818,7 +835,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
   journal.open_for_append();
 
   scoring::SceneMaps maps;
-  const SceneMapTable maps_by_name = load_maps(maps, scenes, log.get());
+  const SceneMapTable maps_by_name = load_maps(maps, scenes, jobs, log.get());
   SceneEvaluation evaluation{store,   maps_by_name, o.mode,     o.sampling,
                              &policy, &sensors,     dir / "aux"};
   SceneEvaluation rescoring{store, maps_by_name, o.mode, o.sampling, nullptr};
@@ -935,10 +952,10 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
   for (auto& s : store.list()) {
     if (stored.count(s.token)) scenes.push_back(std::move(s));
   }
-  scoring::SceneMaps maps;
-  const SceneMapTable maps_by_name = load_maps(maps, scenes);
-  SceneEvaluation rescoring{store, maps_by_name, mode, sampling, nullptr};
   const int jobs = effective_jobs(jobs_option);
+  scoring::SceneMaps maps;
+  const SceneMapTable maps_by_name = load_maps(maps, scenes, jobs);
+  SceneEvaluation rescoring{store, maps_by_name, mode, sampling, nullptr};
   EvaluationResult result;
   result.scenes.resize(scenes.size());
   ProgressMeter meter("rescore " + label, scenes.size(), progress_style(progress));

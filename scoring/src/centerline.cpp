@@ -54,17 +54,35 @@ Centerline::Centerline(std::vector<Point2> points) : points_(std::move(points)) 
 }
 
 std::size_t Centerline::nearest_segment(const Point2& p, double& distance) const {
+  // The chunk nearest by box first: its distance then prunes most other chunks, where scanning
+  // from the start would search every chunk until one near p. The result is still the first
+  // nearest segment, as a scan in order gives (GEOS): ties go to the lower index.
+  std::size_t seed = 0;
+  double seed_bound = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < chunks_.size(); ++k) {
+    const Chunk& c = chunks_[k];
+    const double bound = box_lower_bound(p, c.min_x, c.min_y, c.max_x, c.max_y);
+    if (bound < seed_bound) {
+      seed_bound = bound;
+      seed = k;
+    }
+  }
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_index = 0;
-  for (const Chunk& c : chunks_) {
-    if (box_lower_bound(p, c.min_x, c.min_y, c.max_x, c.max_y) > best) continue;
+  const auto scan = [&](const Chunk& c) {
     for (std::size_t i = c.first; i < c.last; ++i) {
       const double d = point_to_segment_distance(p, points_[i], points_[i + 1]);
-      if (d < best) {  // strict: the first nearest segment wins, as in GEOS
+      if (d < best || (d == best && i < best_index)) {
         best = d;
         best_index = i;
       }
     }
+  };
+  if (!chunks_.empty()) scan(chunks_[seed]);
+  for (std::size_t k = 0; k < chunks_.size(); ++k) {
+    const Chunk& c = chunks_[k];
+    if (k == seed || box_lower_bound(p, c.min_x, c.min_y, c.max_x, c.max_y) > best) continue;
+    scan(c);
   }
   distance = best;
   return best_index;

@@ -14,8 +14,25 @@ const maps::Map& SceneMaps::get(const std::string& map_name) {
   if (!maps::is_valid_map_name(map_name)) {
     throw InputError("map name \"" + map_name + "\" is not valid (" + maps::kMapNameRule + ")");
   }
-  const std::lock_guard lock(mutex_);
-  if (const auto it = loaded_.find(map_name); it != loaded_.end()) return it->second->map;
+  Slot* slot = nullptr;
+  {
+    const std::lock_guard lock(mutex_);
+    std::unique_ptr<Slot>& entry = slots_[map_name];
+    if (!entry) entry = std::make_unique<Slot>();
+    slot = entry.get();
+  }
+  std::call_once(slot->once, [&] {
+    try {
+      slot->map = std::make_unique<maps::LoadedMap>(load(map_name));
+    } catch (...) {
+      slot->error = std::current_exception();
+    }
+  });
+  if (slot->error) std::rethrow_exception(slot->error);
+  return slot->map->map;
+}
+
+maps::LoadedMap SceneMaps::load(const std::string& map_name) const {
   std::string file = search_.find(map_name);
   if (file.empty()) file = maps::find_bundled_map(map_name);
   if (file.empty()) {
@@ -24,8 +41,7 @@ const maps::Map& SceneMaps::get(const std::string& map_name) {
     throw InputError("map '" + map_name + "': no network file of that name in " + dirs +
                      " and no bundled map");
   }
-  auto loaded = std::make_unique<maps::LoadedMap>(maps::load_map(file, options_));
-  return loaded_.emplace(map_name, std::move(loaded)).first->second->map;
+  return maps::load_map(file, options_);
 }
 
 }  // namespace s2sim::scoring

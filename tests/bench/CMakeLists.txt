@@ -22,6 +22,11 @@ target_link_libraries(bench_scoring PRIVATE s2sim_scoring TBB::tbb benchmark::be
 target_compile_definitions(bench_scoring PRIVATE S2SIM_SHARED_DIR="${S2SIM_SHARED_DIR}")
 s2sim_warnings(bench_scoring)
 
+#   build/tests/bench/bench_centerline (Centerline::project: nearest chunk first vs in order)
+add_executable(bench_centerline bench_centerline.cpp)
+target_link_libraries(bench_centerline PRIVATE s2sim_scoring benchmark::benchmark)
+s2sim_warnings(bench_centerline)
+
 #   build/tests/bench/bench_scene_preparation
 add_executable(bench_scene_preparation bench_scene_preparation.cpp ../scenarios/lsan_suppressions.cpp)
 target_link_libraries(bench_scene_preparation PRIVATE s2sim_scoring s2sim_scenarios benchmark::benchmark)

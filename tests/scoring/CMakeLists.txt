@@ -1,5 +1,6 @@
 s2sim_test(test_scoring
   SOURCES
+    centerline_test.cpp
     collisions_test.cpp
     comfort_checks_test.cpp
     comfort_vectors_test.cpp

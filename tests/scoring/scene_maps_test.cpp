@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +55,30 @@ TEST(SceneMaps, ANameIsLookedUpInTheSearchPathAndTheBundledMapsOnly) {
   std::filesystem::remove_all(dir);
   EXPECT_EQ(missing,
             "map 'curvy': no network file of that name in " + data + " and no bundled map");
+}
+
+TEST(SceneMaps, ThreadsAskingForMapsAtOnceGetOneLoadEach) {
+  const std::string data = std::string(S2SIM_SOURCE_DIR) + "/tests/data/maps";
+  SceneMaps maps(scenarios::MapSearchPath{{data}}, maps::LoadOptions{.use_cache = false});
+  std::vector<const maps::Map*> got(4, nullptr);
+  std::vector<std::string> errors(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < 4; ++i) {
+    threads.emplace_back([&, i] {
+      if (i == 3) {
+        errors[i] = error_of(maps, "no_such_map");
+        return;
+      }
+      got[i] = &maps.get(i == 2 ? "bend" : "straight");
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(got[0], got[1]);  // the same map, loaded once
+  EXPECT_EQ(got[2]->name(), "bend");
+  EXPECT_EQ(errors[3],
+            "map 'no_such_map': no network file of that name in " + data + " and no bundled map");
+  // A map that failed fails again with the same message (it is not half-loaded).
+  EXPECT_EQ(error_of(maps, "no_such_map"), errors[3]);
 }
 
 }  // namespace

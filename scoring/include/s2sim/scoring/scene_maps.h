@@ -1,5 +1,6 @@
 #pragma once
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -14,7 +15,8 @@ namespace s2sim::scoring {
 // The maps stored scenes are on, by the scene's map name: each found on the split search path
 // (scenarios::MapSearchPath, as generation found it) or as a bundled map, loaded once through
 // the compiled-map cache, and kept as long as this object lives (prepared scenes refer to their
-// map). Thread-safe.
+// map). Thread-safe; different maps load concurrently (a map's polygon index takes up to a
+// second to build), a map asked for twice at once loads once.
 class SceneMaps {
  public:
   explicit SceneMaps(scenarios::MapSearchPath search = scenarios::MapSearchPath::defaults(),
@@ -25,8 +27,15 @@ class SceneMaps {
  private:
   scenarios::MapSearchPath search_;
   maps::LoadOptions options_;
-  std::mutex mutex_;
-  std::map<std::string, std::unique_ptr<maps::LoadedMap>> loaded_;
+  maps::LoadedMap load(const std::string& map_name) const;
+
+  struct Slot {
+    std::once_flag once;
+    std::unique_ptr<maps::LoadedMap> map;
+    std::exception_ptr error;  // a failed load fails the same way every time
+  };
+  std::mutex mutex_;  // guards the table, not the loads
+  std::map<std::string, std::unique_ptr<Slot>> slots_;
 };
 
 }  // namespace s2sim::scoring
