@@ -80,21 +80,24 @@ std::optional<sim::Pose2> path_end(const Map& map, std::uint32_t li, double s, d
   return sim::Pose2{p.x, p.y, forward ? end_heading(lane) : start_heading(lane) + M_PI};
 }
 
-// Whether an outside point of the box lies beyond the flat cap of a lane end near the box. The
-// path samples of classify() stay on the box axis; a box turned against the path (the start of
-// a turning connector fed by a stub shorter than half a box, e.g. where an OSM way is cut at
-// the map border) pokes a rear corner past the stub's cap while the axis sample stays on it.
+// Whether an outside corner of the box lies beyond the flat cap of a lane end near the box. The
+// path samples of classify() stay on the box axis; a box turned against the path pokes a corner
+// past the cap of a stub shorter than half a box (e.g. where an OSM way is cut at the map border)
+// while the axis samples stay on the stub. The end is searched a box length along the path: on
+// the inner side of a bend a corner projects farther along it than the box's half diagonal.
 bool corner_beyond_path_end(const Map& map, const sim::VehicleParameters& vehicle,
                             const CoverageFailure& f) {
-  const double reach = std::hypot(vehicle.length() / 2.0, vehicle.width / 2.0);
+  const double half_diagonal = std::hypot(vehicle.length() / 2.0, vehicle.width / 2.0);
   const auto corners = sim::OrientedBox{f.box_center, vehicle.length(), vehicle.width}.corners();
   for (const bool forward : {true, false}) {
-    const auto end = path_end(map, f.lane, f.progress_m, reach, forward);
+    const auto end = path_end(map, f.lane, f.progress_m, vehicle.length(), forward);
     if (!end) continue;
     const double c = std::cos(end->heading), s = std::sin(end->heading);
     for (int k = 0; k < 4; ++k) {
       if ((f.outside & (1u << k)) == 0) continue;
-      if (c * (corners[k].x - end->x) + s * (corners[k].y - end->y) > 0.0) return true;
+      const double dx = corners[k].x - end->x, dy = corners[k].y - end->y;
+      // Past the cap's line, and across it no farther than a box reaches from the lane end.
+      if (c * dx + s * dy > 0.0 && std::abs(-s * dx + c * dy) <= half_diagonal) return true;
     }
   }
   return false;

@@ -175,7 +175,7 @@ std::string bundled_maps_dir() {
 }
 
 std::vector<std::string> bundled_map_names() {
-  return {"urban_grid", "arterial", "roundabouts", "highway"};
+  return {"urban_grid", "arterial", "roundabouts", "highway", "west_oakland"};
 }
 
 std::string resolve_map_path(const std::string& arg) {

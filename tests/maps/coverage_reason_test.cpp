@@ -3,7 +3,9 @@
 // extract converted with --no-turnarounds), the box 2 m into the connector is turned against the
 // stub and pokes its rear-left corner past the stub's dead-end cap while its axis stays on the
 // stub: that is the map's edge, not a defect. The same corner outside a long lane (a hole in
-// it) stays unexplained.
+// it) stays unexplained. Also a straight lane that kinks 18 degrees left into such a stub (the
+// same joined junction once its lanes are smoothed): the front-left corner passes the stub's cap
+// 2.92 m along the path from the box centre, beyond the box's half diagonal.
 
 #include <cmath>
 
@@ -95,6 +97,69 @@ TEST(CoverageReason, TheSameCornerInAHoleOfALongLaneStaysUnexplained) {
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->outside, 0b00010);
   EXPECT_EQ(f->reason, CoverageReason::kUnexplained);
+}
+
+// Lane 0 runs along +x to (0, 0), lane 1 (a 0.6 m dead-end stub) on from there, turned 18 degrees
+// left. Lane 0's area includes the wedge on the outer side of the kink, as the importer's joint
+// pieces do.
+Map kinked_stub_map() {
+  const double c = std::cos(18.0 * M_PI / 180.0), s = std::sin(18.0 * M_PI / 180.0);
+  MapData d;
+  Lane road;
+  road.id = "road_0";
+  road.centreline = {{-10.31, 0.0}, {0.0, 0.0}};
+  road.length_m = 10.31;
+  road.successors = {1};
+  road.polygons = {0};
+  Lane stub;
+  stub.id = "stub_0";
+  stub.roadblock = 1;
+  stub.centreline = {{0.0, 0.0}, {0.6 * c, 0.6 * s}};
+  stub.length_m = 0.6;
+  stub.predecessors = {0};
+  stub.polygons = {1};
+  d.lanes = {road, stub};
+  Roadblock road_block;
+  road_block.id = "road";
+  road_block.lanes = {0};
+  road_block.successors = {1};
+  road_block.polygons = {0};
+  Roadblock stub_block;
+  stub_block.id = "stub";
+  stub_block.lanes = {1};
+  stub_block.predecessors = {0};
+  stub_block.polygons = {1};
+  d.roadblocks = {road_block, stub_block};
+  const Point2 left{-1.6 * s, 1.6 * c}, end{0.6 * c, 0.6 * s};
+  d.polygons = {MapPolygon{"road",
+                           MapLayer::kRoadblock,
+                           {{-10.31, -1.6},
+                            {-left.x, -left.y},
+                            {end.x - left.x, end.y - left.y},
+                            {0.0, 0.0},
+                            {0.0, 1.6},
+                            {-10.31, 1.6}}},
+                MapPolygon{"stub",
+                           MapLayer::kRoadblock,
+                           {{-left.x, -left.y},
+                            {end.x - left.x, end.y - left.y},
+                            {end.x + left.x, end.y + left.y},
+                            {left.x, left.y}}}};
+  d.polygon_owner = {0, 1};
+  return Map(std::move(d));
+}
+
+TEST(CoverageReason, ACornerInsideAKinkPastTheCapOfAShortDeadEndStubIsTheMapEdge) {
+  const CoverageReport r = check_coverage(kinked_stub_map());
+  // The box 2.31 m before the kink: its front-left corner (0.278, 1.1485) lies 0.619 m along the
+  // stub, 1.006 m left of it, i.e. 0.019 m past its cap; the path ends 2.91 m ahead.
+  const CoverageFailure* f = failure_at(r, 0, 8.0);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->outside, 0b00001);
+  EXPECT_NEAR(f->worst_distance_m, 0.019, 0.002);
+  EXPECT_LT(f->path_deviation_m, 0.1);
+  EXPECT_EQ(f->reason, CoverageReason::kMapEdge);
+  EXPECT_EQ(r.failures_by_reason[static_cast<int>(CoverageReason::kUnexplained)], 0u);
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ TEST_F(MapStore, MapArgumentsResolveToFilesOrBundledMaps) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "map 'no_such_map': no such file, and not a bundled map (urban_grid, arterial, "
-                 "roundabouts, highway)");
+                 "roundabouts, highway, west_oakland)");
   }
 }
 

@@ -13,7 +13,7 @@ namespace s2sim::maps {
 
 // The bundled maps: maps/<name>/<name>.net.xml in the source tree (or under $S2SIM_MAPS_DIR).
 std::string bundled_maps_dir();
-std::vector<std::string> bundled_map_names();  // urban_grid, arterial, roundabouts, highway
+std::vector<std::string> bundled_map_names();  // urban_grid, ..., highway, west_oakland
 
 // A MAP argument: an existing .net.xml / .net.xml.gz path, or a bundled map name. Throws
 // s2sim::InputError naming the argument and the bundled names otherwise.
