@@ -81,7 +81,9 @@ class Client:
         else:
             host, _, port = rest.rpartition(":")
             self.sock = socket.create_connection((host.strip("[]"), int(port)))
-        self.sock.settimeout(10)
+        # Only a guard against a hung server: a model's forward pass on a loaded 2-core CI
+        # machine can take tens of seconds.
+        self.sock.settimeout(120)
 
     def send(self, message: dict[str, Any]) -> None:
         protocol.write_message(self.sock, message)
