@@ -66,6 +66,17 @@ constexpr DriverVariant kDrivers[] = {
      "lcAssertive=\"1.5\" minGap=\"1.5\" tau=\"0.8\""},
 };
 
+// Lateral motion under SUMO's sublane model (traffic_run.h): at most 1 m/s sideways (SUMO's
+// default; a 3.2 m lane change takes about 4 s, as human lane changes do), never while standing
+// (SUMO's default lets a stopped vehicle slide sideways at full lateral speed) and at most a
+// quarter of the forward speed, so the direction of motion stays within 14 degrees of the lane.
+constexpr const char* kLateralMotion =
+    "maxSpeedLat=\"1.0\" lcMaxSpeedLatStanding=\"0\" lcMaxSpeedLatFactor=\"0.25\"";
+// Pacificas accelerate and brake within NAVSIM's comfort bounds (+2.4 / -4.05 m/s^2): SUMO's
+// passenger defaults (accel 2.6, decel 4.5) were the human's most common comfort failure once
+// lane changes were smooth.
+constexpr const char* kPacificaLongitudinal = "accel=\"2.0\" decel=\"3.5\"";
+
 const char* pick_driver(Random& rng) {
   const double u = rng.uniform();
   double acc = 0.0;
@@ -206,7 +217,9 @@ Demand generate_demand(const maps::Map& map, const DemandSettings& settings, std
       types << "  <vType id=\"" << spec.id << "." << driver.suffix << "\" vClass=\"" << spec.vclass
             << "\" length=\"" << fixed(spec.length_m, 3) << "\" width=\"" << fixed(spec.width_m, 3)
             << "\" height=\"" << fixed(spec.height_m, 3) << "\" "
-            << (is_pacifica_type(spec.id) ? driver.smooth : driver.imperfect) << "/>\n";
+            << (is_pacifica_type(spec.id) ? driver.smooth : driver.imperfect) << " "
+            << kLateralMotion << (is_pacifica_type(spec.id) ? " " : "")
+            << (is_pacifica_type(spec.id) ? kPacificaLongitudinal : "") << "/>\n";
     }
   }
 

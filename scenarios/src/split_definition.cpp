@@ -14,6 +14,7 @@
 
 #include <s2sim/maps/map_name.h>
 #include <s2sim/sim/content_hash.h>
+#include <s2sim/scenarios/traffic_run.h>
 #include <s2sim/sim/input_error.h>
 
 #ifndef S2SIM_SOURCE_ROOT
@@ -283,6 +284,8 @@ SplitDefinition load_split_definition(const std::string& file, const MapSearchPa
             << fmt(def.mining.scene_spacing_s) << "\nburst " << def.mining.burst_scenes
             << "\nwarmup " << fmt(def.mining.warmup_s) << "\ntravel "
             << fmt(def.mining.min_ego_travel_m) << "\n";
+  // Scenes of another traffic model are another split (before the sublane model: no line).
+  canonical << "traffic sublane " << fmt(kLateralResolution_m) << "\n";
   if (def.difficulty) {
     canonical << "difficulty " << def.difficulty->scorer << " "
               << fmt(def.difficulty->min_human_score) << " "

@@ -69,6 +69,12 @@ std::string format_time(double t) {
   return buffer;
 }
 
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", v);
+  return buffer;
+}
+
 }  // namespace
 
 std::string sumo_version() {
@@ -123,6 +129,9 @@ RecordedLog run_traffic(const TrafficRunInputs& in) {
                                    "1",
                                    "--error-log",
                                    dir.path + "/sumo-errors.log"};
+  if (in.lateral_resolution_m > 0.0) {
+    args.insert(args.end(), {"--lateral-resolution", format_number(in.lateral_resolution_m)});
+  }
   if (!in.additional_files.empty()) {
     std::string list;
     for (const std::string& f : in.additional_files) list += (list.empty() ? "" : ",") + f;

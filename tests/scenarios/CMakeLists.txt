@@ -17,6 +17,7 @@ s2sim_test(test_scenarios_sumo
     lust_scenes_test.cpp
     scripted_run_test.cpp
     split_generation_test.cpp
+    sublane_test.cpp
     test_scenes.cpp
   LIBS s2sim_scenarios)
 

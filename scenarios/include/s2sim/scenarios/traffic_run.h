@@ -15,6 +15,13 @@ namespace s2sim::scenarios {
 // threads, and run parallel logs in separate processes (split_generation.h does).
 inline constexpr double kStepLength_s = 0.1;
 
+// SUMO's sublane model (`--lateral-resolution`): without it SUMO moves a vehicle into the next
+// lane within one 0.1 s step, a lateral jump of a lane width that no human drives and that broke
+// the logged human's comfort. With it a lane change is a lateral motion at a bounded lateral
+// speed (the vTypes' maxSpeedLat, demand.cpp) over a few seconds. 0.8 m: a quarter of a 3.2 m
+// lane, fine enough for cars, bicycles and trucks to share and pass within lanes.
+inline constexpr double kLateralResolution_m = 0.8;
+
 // A speed command applied to one vehicle when the simulation reaches `time_s`: SUMO's
 // Vehicle.slowDown, a linear speed change to `speed_mps` over `duration_s`.
 struct ScriptedSlowDown {
@@ -36,6 +43,8 @@ struct TrafficRunInputs {
   std::uint64_t seed = 0;  // SUMO's random seed (driver imperfection, speed factors)
   double duration_s = 0.0;
   std::vector<ScriptedSlowDown> slow_downs;
+  // SUMO's --lateral-resolution; 0 = the sublane model off (a lane change in one step).
+  double lateral_resolution_m = kLateralResolution_m;
 };
 
 // What SUMO reported for one actor at one step, in SUMO's conventions (front-bumper centre,
