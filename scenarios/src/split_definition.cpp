@@ -13,8 +13,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <s2sim/maps/map_name.h>
-#include <s2sim/sim/content_hash.h>
 #include <s2sim/scenarios/traffic_run.h>
+#include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
 #ifndef S2SIM_SOURCE_ROOT
