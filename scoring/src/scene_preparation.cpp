@@ -125,6 +125,9 @@ PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
   std::vector<std::uint32_t> route;
   for (const std::string& id : scene.route_roadblock_ids) {
     const auto r = map.find_roadblock(id);
+    // The import drops SUMO internal edges without length (docs/maps.md); scenes mined before
+    // list them between two roadblocks that now meet directly.
+    if (!r && id.starts_with(':')) continue;
     if (!r) fail(scene, "route roadblock '" + id + "' is not on map '" + map.name() + "'");
     route.push_back(*r);
   }

@@ -356,6 +356,11 @@ TEST_F(SignalisedT, ScenesThatCannotBePreparedNameTheScene) {
   unknown.route_roadblock_ids = {"WJ", "nowhere"};
   EXPECT_EQ(error_of(unknown),
             "scene 00112233445566ff: route roadblock 'nowhere' is not on map 'signalised_t'");
+  // A connector the map no longer has (dropped at import for having no length) is skipped.
+  Scene dropped = straight_scene();
+  dropped.route_roadblock_ids = {"WJ", ":J_9", ":J_0", "JE"};
+  EXPECT_EQ(prepare_scene(dropped, map(), kV1).corrected_route,
+            prepare_scene(straight_scene(), map(), kV1).corrected_route);
   Scene other_map = straight_scene();
   other_map.map_name = "urban_grid";
   EXPECT_EQ(error_of(other_map),
