@@ -120,12 +120,12 @@ TEST(Golden, MinedGrid3Scene) {
   const maps::LoadedMap map = test_support::load_test_map("grid3");
   EXPECT_EQ(scenes.front().token, "ed6728be8831b521");
   const Hashes h = render_hashes(map.map, scenes.front());
-  EXPECT_EQ(h.cam_f0, "b6cd278e079dd29e165befda9cf498b28dd2877d18dd824eee948077895711c9");
-  EXPECT_EQ(h.semantic, "cd444f0d9191d0549f1355dde6e5394ca09cf6732ae21beeecaa7c478d609995");
-  EXPECT_EQ(h.cam_f0_distorted, "01828a2d92a23cda1899140a4961f5f129c1fc4a8522684c71bccd7e78a2b6a0");
-  EXPECT_EQ(h.lidar, "d135cf4349329629da41feec1c4cc7052fdcd7cd61852838f4f69c211118680c");
+  EXPECT_EQ(h.cam_f0, "7aed03caf23a74081e22ab6bef38df6d360c8feabafd75eabf974fbe22f455aa");
+  EXPECT_EQ(h.semantic, "5e2b37deace02c0c70fd2d18a34ff8c65ec05a67de789b47531ae02ca74b9959");
+  EXPECT_EQ(h.cam_f0_distorted, "2787ada2d22a31f98bd23b9ca235c59f18e84855e4913ffa9754aecd24c7e244");
+  EXPECT_EQ(h.lidar, "d8e181d9d04a079f09a4ccf296ba1992ec946c24e1ca0e94aad54e254c91bdcf");
   EXPECT_EQ(h.bev, "45c2f8468dd9bdbeebaa230b9cfd52cc9bbc6b67398228054ce8bd23810bb842");
-  EXPECT_EQ(h.transfuser, "a43735fd473fd2192c4afe4b7966925d1669c3dc13a159608f185443bd2bb97d");
+  EXPECT_EQ(h.transfuser, "4a2db0aede51ffbd8852141b201a598ec7c610ed8ca5b25a8ae478d188822bd3");
 }
 
 }  // namespace
