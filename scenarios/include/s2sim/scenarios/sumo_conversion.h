@@ -35,8 +35,8 @@ sim::Pose2 box_centre_from_front_bumper(const sim::Point2& front_bumper, double 
                                         double length_m);
 sim::Point2 front_bumper_from_box_centre(const sim::Pose2& box_centre, double length_m);
 
-// Global velocity of a body moving at `speed_mps` along `heading_rad` (SUMO vehicles without
-// the sublane model have no lateral speed).
+// Global velocity of a body moving at `speed_mps` along `heading_rad`. SUMO's speed is the
+// longitudinal one; the lateral speed of a sublane lane change (at most 1 m/s) is left out.
 sim::Point2 global_velocity(double speed_mps, double heading_rad);
 
 // Yaw rate from the headings one sample before and after (central difference over 2 * dt).
