@@ -133,7 +133,10 @@ class Builder {
       const auto rb_index = static_cast<std::uint32_t>(map_.roadblocks.size());
       std::vector<std::vector<Point2>> shapes;
       for (const SumoLane* sl : road) shapes.push_back(without_repeats(sl->shape));
-      if (chord_error_ > 0.0) shapes = smooth_lane_group(shapes, chord_error_);
+      if (chord_error_ > 0.0) {
+        for (std::size_t k = 0; k < road.size(); ++k) polyline_of_[road[k]->id] = shapes[k];
+        shapes = smooth_lane_group(shapes, chord_error_);
+      }
       for (std::size_t k = 0; k < road.size(); ++k) {
         const SumoLane* sl = road[k];
         Lane lane;
@@ -331,6 +334,15 @@ class Builder {
     for (std::uint32_t li = 0; li < map_.lanes.size(); ++li) lane_by_id_[map_.lanes[li].id] = li;
   }
 
+  // SUMO's vehicles (the logged human and every agent) drive the lanes' polylines, which leave
+  // a smoothed lane by up to ~0.35 m at a vertex: the drivable layers (roadblocks,
+  // intersections) also cover the polylines' bands, the lane layer and baselines only the arcs.
+  std::vector<Ring> polyline_band(const Lane& l) const {
+    const auto it = polyline_of_.find(l.id);
+    if (it == polyline_of_.end() || it->second.size() < 3) return {};
+    return band_pieces(it->second, -l.width_m / 2, l.width_m / 2);
+  }
+
   // Where a lane leads into its successor with a small kink, their flat end caps leave a wedge
   // open on the outer side: a short bent band across the joint fills it. Only for lanes that
   // meet (end and start within kJointGap); farther apart, a gap is real.
@@ -408,6 +420,7 @@ class Builder {
         for (Ring& piece : band_pieces(l.centreline, -l.width_m / 2, l.width_m / 2)) {
           recipe.extra.push_back(std::move(piece));
         }
+        for (Ring& piece : polyline_band(l)) recipe.extra.push_back(std::move(piece));
         for (std::uint32_t p : l.predecessors) {
           for (Ring& piece : joint_pieces(p, li)) recipe.extra.push_back(std::move(piece));
         }
@@ -446,6 +459,7 @@ class Builder {
         one.base = band_pieces(l.centreline, -l.width_m / 2, l.width_m / 2);
         if (one.base.empty()) continue;
         all.base.insert(all.base.end(), one.base.begin(), one.base.end());
+        for (Ring& piece : polyline_band(l)) all.base.push_back(std::move(piece));
         l.polygons = polygons_of(l.is_connector ? MapLayer::kLaneConnector : MapLayer::kLane, l.id,
                                  li, build_area(one, gap_));
       }
@@ -563,6 +577,7 @@ class Builder {
   double chord_error_;  // lane smoothing; 0: SUMO's polylines as they are
   MapData map_;
   std::unordered_map<std::string, std::uint32_t> lane_by_id_;
+  std::unordered_map<std::string, std::vector<Point2>> polyline_of_;  // road lanes: SUMO's shape
   std::unordered_set<std::string> genuine_walking_areas_;
 };
 

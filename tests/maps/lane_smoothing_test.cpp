@@ -1,6 +1,7 @@
 // Lane smoothing at import (SUMO's kinked polylines become arcs) and the removal of zero-length
 // internal lanes.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,12 +53,21 @@ TEST(LaneSmoothing, RightAngleBendBecomesAQuarterCircle) {
   EXPECT_NEAR(max_turn(b.centreline), std::numbers::pi / 34, 1e-9);
   const double chords = 17 * 2 * 25.0 * std::sin(std::numbers::pi / 68);
   EXPECT_NEAR(b.length_m, 50.0 + chords, 1e-9);  // was 100 m on the polyline
-  // The lane's area follows the arc: the old outer corner is off the road, the arc's outer edge
-  // (radius 26.6 m) and its inner edge (23.4 m) are just inside.
-  EXPECT_FALSE(map.in_drivable_area({51.0, -1.0}));
+  // The lane's area follows the arc: the polyline's outer corner is not in the lane, the arc's
+  // outer edge (radius 26.6 m) and inner edge (23.4 m) are just inside. The drivable area (the
+  // roadblock) also covers the polyline's band, which SUMO's vehicles drive.
+  const std::uint32_t bi = *map.find_lane("B_0");
+  const auto in_lane = [&](double x, double y) {
+    const auto lanes = map.lanes_containing({x, y});
+    return std::find(lanes.begin(), lanes.end(), bi) != lanes.end();
+  };
+  EXPECT_FALSE(in_lane(51.0, -1.0));
+  EXPECT_TRUE(map.in_drivable_area({51.0, -1.0}));
   const double r45 = std::sqrt(0.5);
-  EXPECT_TRUE(map.in_drivable_area({25.0 + 26.55 * r45, 25.0 - 26.55 * r45}));
-  EXPECT_TRUE(map.in_drivable_area({25.0 + 23.45 * r45, 25.0 - 23.45 * r45}));
+  EXPECT_TRUE(in_lane(25.0 + 26.55 * r45, 25.0 - 26.55 * r45));
+  EXPECT_FALSE(in_lane(25.0 + 26.65 * r45, 25.0 - 26.65 * r45));
+  EXPECT_TRUE(in_lane(25.0 + 23.45 * r45, 25.0 - 23.45 * r45));
+  EXPECT_FALSE(in_lane(25.0 + 23.3 * r45, 25.0 - 23.3 * r45));
   EXPECT_FALSE(map.in_drivable_area({25.0 + 23.3 * r45, 25.0 - 23.3 * r45}));
 }
 
