@@ -225,6 +225,12 @@ bool edge_admits(const Point2& a, const Point2& b, const Point2& p, bool open, b
 }
 
 bool triangle_contains(const Triangle& t, const Point2& p) {
+  // Outside the box is outside the closed triangle: exact comparisons that spare most of a
+  // cell's triangles the three orientation predicates.
+  if (p.x < std::min({t.a.x, t.b.x, t.c.x}) || p.x > std::max({t.a.x, t.b.x, t.c.x}) ||
+      p.y < std::min({t.a.y, t.b.y, t.c.y}) || p.y > std::max({t.a.y, t.b.y, t.c.y})) {
+    return false;
+  }
   bool on_edge = false;
   if (!edge_admits(t.a, t.b, p, t.open_edges & 1, on_edge)) return false;
   if (!edge_admits(t.b, t.c, p, t.open_edges & 2, on_edge)) return false;
