@@ -9,12 +9,14 @@ s2sim_test(test_maps
     sumo_import_test.cpp
   LIBS s2sim_maps ZLIB::ZLIB)
 
-# Imports the real-world LuST crop (~8 s in Release, ~100 s under ASan) and the bundled maps.
+# Imports the real-world LuST crop and the bundled maps: with smoothed lanes ~25 s in Release
+# (was ~8 s; ~3x that under ASan), so it runs only in the Release pass.
 s2sim_test(test_maps_coverage
   SOURCES
     coverage_reason_test.cpp
     lust_coverage_test.cpp
-  LIBS s2sim_maps)
+  LIBS s2sim_maps
+  LABELS slow)
 
 # The second real city, West Oakland (~2 s CPU in Release, far more under ASan).
 s2sim_test(test_maps_osm_city
