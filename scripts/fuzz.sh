@@ -33,6 +33,20 @@ done
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 export CCACHE_DIR="${CCACHE_DIR:-$root/.cache/ccache}"
 dir=build-fuzz
+
+# clang and its libFuzzer/sanitizer runtimes are only needed here (CI runs the GCC replays of the
+# harnesses in the sanitizer tree), so setup.sh leaves them out and this installs them once.
+fuzz_packages=(clang libclang-rt-14-dev)
+missing=()
+for pkg in "${fuzz_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "fuzz: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   generator=()
   command -v ninja >/dev/null && generator=(-G Ninja)

@@ -6,8 +6,8 @@
 #   scripts/test.sh --sanitize   ASan + UBSan build in build-sanitize/, tests not labelled "slow"
 #   scripts/test.sh -- ARGS      extra arguments for ctest (e.g. -R Rollout)
 #
-# With CI=true it runs both passes: the Release suite, then the sanitizer suite, then the fuzz
-# harnesses' short runs (scripts/fuzz.sh --smoke).
+# With CI=true it runs both passes: the Release suite, then the sanitizer suite (which includes
+# the fuzz harnesses' corpus and mutant runs, label "fuzz"; libFuzzer itself: scripts/fuzz.sh).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,7 +47,6 @@ run_pass() {
 if [ "${CI:-}" = true ]; then
   run_pass release
   run_pass sanitize
-  scripts/fuzz.sh --smoke
 else
   run_pass "$mode"
 fi

@@ -32,6 +32,12 @@ foreach(folder sim maps scenarios scoring sensors policy eval replay app python)
   endif()
 endforeach()
 
+# The sanitizer tree runs the fuzz harnesses on their corpora and mutants of them (tests/fuzz);
+# a clang S2SIM_FUZZ tree adds that folder itself, as libFuzzer harnesses.
+if(S2SIM_SANITIZE AND NOT S2SIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(S2SIM_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

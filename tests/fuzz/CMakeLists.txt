@@ -1,10 +1,12 @@
-# libFuzzer harnesses (docs/fuzzing.md); only configured with S2SIM_FUZZ=ON (clang).
-# Each target gets a ctest smoke run, label "fuzz": a fixed number of executions from its seed
-# corpus (tests/fuzz/<target>/), new inputs going to a scratch folder in the build tree so the
-# source corpus stays as committed. RUNS keeps each smoke run near 10 s on a loaded 2-core CI
-# machine (most targets manage 100-400 executions/s there: loading libsumo and OpenCV under
-# ASan and exceptions through many shared objects cost more than the parsers). scripts/fuzz.sh
-# runs the targets long.
+# Fuzz harnesses (docs/fuzzing.md), built two ways:
+# - S2SIM_FUZZ=ON (clang, scripts/fuzz.sh): libFuzzer harnesses with coverage, and a ctest smoke
+#   run each, label "fuzz": a fixed number of executions from the seed corpus
+#   (tests/fuzz/<target>/), new inputs going to a scratch folder in the build tree so the source
+#   corpus stays as committed. RUNS keeps each smoke run near 10 s on a loaded 2-core machine.
+# - otherwise, in the sanitizer tree (S2SIM_SANITIZE, GCC): the same harness sources with
+#   replay_main.cpp as main, a ctest run each, label "fuzz": the seed corpus and RUNS blind,
+#   deterministic mutants of it under ASan and UBSan. This is what CI runs: it reuses the
+#   sanitizer tree's libraries instead of building every library a second time with clang.
 
 add_custom_target(s2sim_fuzzers)
 
@@ -12,20 +14,31 @@ add_custom_target(s2sim_fuzzers)
 function(s2sim_fuzzer target)
   cmake_parse_arguments(ARG "" "RUNS" "LIBS;SOURCES" ${ARGN})
   set(name fuzz_${target})
-  add_executable(${name} ${name}.cpp ${ARG_SOURCES})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/${target})
+  if(S2SIM_FUZZ)
+    add_executable(${name} ${name}.cpp ${ARG_SOURCES})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${name}.cpp replay_main.cpp ${ARG_SOURCES})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   s2sim_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   add_dependencies(s2sim_fuzzers ${name})
-  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
-  # -seed: the same mutations on every CI run; -timeout: one input taking longer is a finding.
-  add_test(NAME ${name}_smoke
-    COMMAND sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" \"$@\""
-      $<TARGET_FILE:${name}> -runs=${ARG_RUNS} -seed=1 -timeout=30 -rss_limit_mb=2048
-      -print_final_stats=1 ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/${target})
-  set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+  if(S2SIM_FUZZ)
+    set(test_name ${name}_smoke)
+    set(scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
+    # -seed: the same mutations on every run; -timeout: one input taking longer is a finding.
+    add_test(NAME ${name}_smoke
+      COMMAND sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" \"$@\""
+        $<TARGET_FILE:${name}> -runs=${ARG_RUNS} -seed=1 -timeout=30 -rss_limit_mb=2048
+        -print_final_stats=1 ${scratch} ${corpus})
+  else()
+    set(test_name ${name}_replay)
+    add_test(NAME ${name}_replay COMMAND ${name} --runs ${ARG_RUNS} --seed 1 ${corpus})
+  endif()
+  set_tests_properties(${test_name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()
 
 s2sim_fuzzer(sumo_net RUNS 1000 LIBS s2sim_maps)
