@@ -124,7 +124,8 @@ TEST(Golden, MinedGrid3Scene) {
   EXPECT_EQ(h.semantic, "5e2b37deace02c0c70fd2d18a34ff8c65ec05a67de789b47531ae02ca74b9959");
   EXPECT_EQ(h.cam_f0_distorted, "2787ada2d22a31f98bd23b9ca235c59f18e84855e4913ffa9754aecd24c7e244");
   EXPECT_EQ(h.lidar, "d8e181d9d04a079f09a4ccf296ba1992ec946c24e1ca0e94aad54e254c91bdcf");
-  EXPECT_EQ(h.bev, "45c2f8468dd9bdbeebaa230b9cfd52cc9bbc6b67398228054ce8bd23810bb842");
+  // Changed with the lane smoothing at import: grid3's junction connectors are arcs now.
+  EXPECT_EQ(h.bev, "59a6dd85898880939a1886fba6ee97c16ebe6a357c61a199162f41bd35c70814");
   EXPECT_EQ(h.transfuser, "4a2db0aede51ffbd8852141b201a598ec7c610ed8ca5b25a8ae478d188822bd3");
 }
 
