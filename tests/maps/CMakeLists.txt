@@ -13,10 +13,15 @@ s2sim_test(test_maps
 # (was ~8 s; ~3x that under ASan), so it runs only in the Release pass.
 s2sim_test(test_maps_coverage
   SOURCES
-    coverage_reason_test.cpp
     lust_coverage_test.cpp
   LIBS s2sim_maps
   LABELS slow)
+
+# Coverage reasons on hand-made maps (each well under a second): in both passes.
+s2sim_test(test_maps_coverage_reason
+  SOURCES
+    coverage_reason_test.cpp
+  LIBS s2sim_maps)
 
 # The second real city, West Oakland (~2 s CPU in Release, far more under ASan).
 s2sim_test(test_maps_osm_city
