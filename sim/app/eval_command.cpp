@@ -2,6 +2,7 @@
 // trajectories with another scorer). Run folders: docs/user_guide.md.
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -120,6 +121,9 @@ std::string default_run_dir(const EvalArgs& a) {
 void run_eval(const EvalArgs& a) {
   policy::EvaluationOptions o;
   o.store_path = split_store_path(a.split, a.data_dir);
+  if (const std::string w = outdated_store_warning(a.split, o.store_path); !w.empty()) {
+    std::fprintf(stderr, "s2sim: %s\n", w.c_str());
+  }
   o.split_label = a.split;
   o.policy = a.policy;
   o.policy_config = a.policy_config;

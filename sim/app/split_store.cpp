@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include <s2sim/scenarios/scene_store.h>
 #include <s2sim/scenarios/split_definition.h>
 #include <s2sim/sim/input_error.h>
 
@@ -25,6 +26,22 @@ std::string split_store_path(const std::string& split, const std::string& data_d
                      ec.message() + ")");
   }
   return store;
+}
+
+std::string outdated_store_warning(const std::string& split, const std::string& store_path) {
+  if (split.ends_with(".sqlite")) return "";
+  std::error_code ec;
+  if (!std::filesystem::exists(store_path, ec)) return "";
+  const std::string yaml = scenarios::split_definition_file(split);
+  if (!std::filesystem::exists(yaml, ec)) return "";
+  const std::string wanted = scenarios::load_split_definition(yaml).definition_hash;
+  const std::string stored = scenarios::SceneStore::open(store_path).metadata().definition_hash;
+  if (stored.empty() || stored == wanted) return "";
+  return "warning: " + store_path + " was generated from another version of " + yaml +
+         " (definition hash " + stored.substr(0, 16) + ", now " + wanted.substr(0, 16) +
+         "); its scenes are not the split's current ones: regenerate with `s2sim scenes generate "
+         "--split " +
+         split + " --force`";
 }
 
 }  // namespace s2sim::app

@@ -191,3 +191,31 @@ TEST_F(ScenesCli, InterruptedGenerationLeavesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(ScenesCli, EvalWarnsWhenTheStoreCameFromAnotherVersionOfTheDefinition) {
+  ASSERT_EQ(generate_->code, 0) << generate_->out;
+  const std::string yaml = *dir_ + "/cli.yaml";
+  const std::string eval = "eval --split " + yaml + " --data " + *dir_ +
+                           " --policy constant_velocity --limit 2 --progress none --out ";
+  const Result same = run(eval + *dir_ + "/run-same");
+  ASSERT_EQ(same.code, 0) << same.out;
+  EXPECT_EQ(same.out.find("warning:"), std::string::npos) << same.out;
+  // The same split with one more second of warm-up is another definition: the store is stale.
+  const std::string original = read(yaml);
+  std::ofstream(yaml) << "name: cli\ntarget_scenes: 25\nwarmup_s: 21\nburst_scenes: 2\nlogs:\n"
+                         "  - map: grid3\n    seeds: [7, 8]\n    duration_s: 40\n";
+  const Result stale = run(eval + *dir_ + "/run-stale");
+  std::ofstream(yaml) << original;
+  ASSERT_EQ(stale.code, 0) << stale.out;
+  EXPECT_NE(stale.out.find("s2sim: warning: " + store() +
+                           " was generated from another version of " + yaml),
+            std::string::npos)
+      << stale.out;
+  EXPECT_NE(stale.out.find("regenerate with `s2sim scenes generate --split " + yaml + " --force`"),
+            std::string::npos)
+      << stale.out;
+}
+
+}  // namespace
