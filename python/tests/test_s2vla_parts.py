@@ -13,7 +13,7 @@ torch = pytest.importorskip("torch")
 
 from s2sim.models.s2vla import losses  # noqa: E402
 from s2sim.models.s2vla.config import S2VLAConfig, named_config, with_ablation  # noqa: E402
-from s2sim.models.s2vla.hungarian import linear_sum_assignment  # noqa: E402
+from s2sim.models.matching import linear_sum_assignment  # noqa: E402
 from s2sim.models.s2vla.prompt import (  # noqa: E402
     TinyTokenizer,
     command_text,

@@ -27,7 +27,7 @@ from s2sim.models.transfuser.features import (  # noqa: E402
     transfuser_features,
 )
 from s2sim.models.transfuser.loss import match_agents, transfuser_loss  # noqa: E402
-from s2sim.models.transfuser.matching import linear_sum_assignment  # noqa: E402
+from s2sim.models.matching import linear_sum_assignment  # noqa: E402
 from s2sim.models.transfuser.model import TransfuserModel  # noqa: E402
 
 torch.set_num_threads(1)

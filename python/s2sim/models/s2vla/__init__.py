@@ -4,7 +4,7 @@ Modules, one job each: ``config`` (the ``tiny`` and ``internvl3-2b`` configurati
 switches), ``tiling`` (InternVL's dynamic tiling of CAM_F0), ``prompt`` (ReCogDrive's prompt, the
 text answer, ``tiny``'s tokenizer), ``backbone`` (ViT / LLM stand-ins, pixel shuffle, the
 transformers loader), ``spatial`` (spatial stream, map and agent heads), ``adapter`` (the planning
-adapter), ``hungarian`` (exact matching), ``losses``, ``model`` (``S2VLA``, ``build_model``),
+adapter), ``losses`` (matching: ``s2sim.models.matching``), ``model`` (``S2VLA``, ``build_model``),
 ``features`` (AgentInput -> batch), ``agent`` (``S2VLAAgent``), ``checkpoints`` (random init).
 
 The trainer contract (docs/models.md): ``build_model(config) -> nn.Module`` with

@@ -17,7 +17,7 @@ import torch
 import torch.nn.functional as F
 
 from s2sim.models.s2vla.config import S2VLAConfig
-from s2sim.models.s2vla.hungarian import linear_sum_assignment
+from s2sim.models.matching import linear_sum_assignment
 
 
 def trajectory_l1(poses: torch.Tensor, target: torch.Tensor) -> torch.Tensor:

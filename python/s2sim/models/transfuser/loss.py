@@ -15,7 +15,7 @@ import torch
 from torch.nn import functional as F
 
 from s2sim.models.transfuser.config import TransfuserConfig
-from s2sim.models.transfuser.matching import linear_sum_assignment
+from s2sim.models.matching import linear_sum_assignment
 
 
 @torch.no_grad()

@@ -3,9 +3,8 @@
 ``linear_sum_assignment(cost)`` returns ``(rows, cols)`` like SciPy's function of that name,
 which NAVSIM's agent loss calls: every row of a matrix with no more rows than columns is
 assigned a distinct column so the summed cost is minimal; rows come back in increasing order.
-SciPy is not a dependency of s2sim, hence this file. It is the O(n^2 m) shortest-augmenting-path
-form with row and column potentials; the 30 x 30 matrices of the agent head take well under a
-millisecond each.
+SciPy is not a dependency of s2sim, hence this file; TransFuser's and S2-VLA's agent losses both
+match with it. It is the O(n^2 m) shortest-augmenting-path form with row and column potentials.
 """
 
 from __future__ import annotations
