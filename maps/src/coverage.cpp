@@ -83,8 +83,9 @@ std::optional<sim::Pose2> path_end(const Map& map, std::uint32_t li, double s, d
 // Whether an outside corner of the box lies beyond the flat cap of a lane end near the box. The
 // path samples of classify() stay on the box axis; a box turned against the path pokes a corner
 // past the end cap of a dead-end lane shorter than half a box (e.g. where an OSM way is cut at
-// the map border) while the axis samples stay on that short lane. The end is searched a box length along the path: on
-// the inner side of a bend a corner projects farther along it than the box's half diagonal.
+// the map border) while the axis samples stay on that short lane. The end is searched a box length
+// along the path: on the inner side of a bend a corner projects farther along it than the box's
+// half diagonal.
 bool corner_beyond_path_end(const Map& map, const sim::VehicleParameters& vehicle,
                             const CoverageFailure& f) {
   const double half_diagonal = std::hypot(vehicle.length() / 2.0, vehicle.width / 2.0);
