@@ -267,28 +267,25 @@ class Builder {
         }
         if (next.is_connector && next.turn == TurnDirection::kUnknown) next.turn = gone.turn;
       }
-      // Later dropped lanes see these links and pass them on in turn.
-      for (std::uint32_t p : gone.predecessors) {
-        if (p == d) continue;
-        auto& succ = map_.lanes[p].successors;
-        auto at = std::find(succ.begin(), succ.end(), d);
-        if (at == succ.end()) continue;
-        at = succ.erase(at);
-        for (std::uint32_t s : gone.successors) {
-          if (s == p || s == d || std::find(succ.begin(), succ.end(), s) != succ.end()) continue;
-          at = std::next(succ.insert(at, s));
+      // In lane `owner`'s link list, `d` is replaced by `instead` (in d's place, skipping owner,
+      // d and lanes already listed). Later dropped lanes see these links and pass them on in turn.
+      const auto splice = [d](std::vector<std::uint32_t>& links, std::uint32_t owner,
+                              const std::vector<std::uint32_t>& instead) {
+        auto at = std::find(links.begin(), links.end(), d);
+        if (at == links.end()) return;
+        at = links.erase(at);
+        for (std::uint32_t l : instead) {
+          if (l == owner || l == d || std::find(links.begin(), links.end(), l) != links.end()) {
+            continue;
+          }
+          at = std::next(links.insert(at, l));
         }
+      };
+      for (std::uint32_t p : gone.predecessors) {
+        if (p != d) splice(map_.lanes[p].successors, p, gone.successors);
       }
       for (std::uint32_t s : gone.successors) {
-        if (s == d) continue;
-        auto& pred = map_.lanes[s].predecessors;
-        auto at = std::find(pred.begin(), pred.end(), d);
-        if (at == pred.end()) continue;
-        at = pred.erase(at);
-        for (std::uint32_t p : gone.predecessors) {
-          if (p == s || p == d || std::find(pred.begin(), pred.end(), p) != pred.end()) continue;
-          at = std::next(pred.insert(at, p));
-        }
+        if (s != d) splice(map_.lanes[s].predecessors, s, gone.predecessors);
       }
     }
     // Renumber the lanes that stay; roadblocks left without lanes go too.
