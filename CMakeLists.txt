@@ -96,9 +96,9 @@ if(NOT S2SIM_GIT_REVISION)
 endif()
 
 # Dependency direction: sim core <- maps <- scenarios <- {scoring, sensors} <- policy <- eval <-
-# replay <- sim app/CLI.
+# replay <- app (the CLI).
 # A folder joins the build as soon as it has a CMakeLists.txt.
-foreach(folder sim maps scenarios scoring sensors policy eval replay sim/app)
+foreach(folder sim maps scenarios scoring sensors policy eval replay app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -62,4 +62,4 @@ fi
 echo "setup: building $build_dir/ ($jobs jobs)"
 cmake --build "$build_dir" -j "$jobs"
 ln -sf "$build_dir/compile_commands.json" compile_commands.json 2>/dev/null || true
-echo "setup: done ($build_dir/sim/app/s2sim)"
+echo "setup: done ($build_dir/bin/s2sim)"

@@ -47,9 +47,9 @@ s2sim_fuzzer(scene_codec RUNS 1000 LIBS s2sim_scenarios)
 s2sim_fuzzer(scoring_case RUNS 1000 LIBS s2sim_scoring)
 s2sim_fuzzer(trajectory_file RUNS 2000 LIBS s2sim_scoring nlohmann_json::nlohmann_json)
 s2sim_fuzzer(simulate RUNS 2000
-  SOURCES ${CMAKE_SOURCE_DIR}/sim/app/simulate_command.cpp ${CMAKE_SOURCE_DIR}/sim/app/standard_output.cpp
+  SOURCES ${CMAKE_SOURCE_DIR}/app/simulate_command.cpp ${CMAKE_SOURCE_DIR}/app/standard_output.cpp
   LIBS s2sim_scoring s2sim_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(fuzz_simulate PRIVATE ${CMAKE_SOURCE_DIR}/sim/app)
+target_include_directories(fuzz_simulate PRIVATE ${CMAKE_SOURCE_DIR}/app)
 s2sim_fuzzer(split_yaml RUNS 2000 LIBS s2sim_scenarios)
 s2sim_fuzzer(camera_rig RUNS 2000 LIBS s2sim_sensors)
 s2sim_fuzzer(plugin_reply RUNS 2000 LIBS s2sim_policy s2sim_scoring)

@@ -1,4 +1,4 @@
-// `s2sim simulate`'s input (sim/app/simulate_command.cpp, compiled into this harness): the real
+// `s2sim simulate`'s input (app/simulate_command.cpp, compiled into this harness): the real
 // subcommand parses the case file, rolls every case out and prints the result (standard output
 // is /dev/null).
 
