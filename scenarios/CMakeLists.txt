@@ -3,6 +3,7 @@ s2sim_library(scenarios
     src/demand.cpp
     src/driving_command.cpp
     src/scene.cpp
+    src/episode_log.cpp
     src/scene_codec.cpp
     src/scene_json.cpp
     src/scene_mining.cpp

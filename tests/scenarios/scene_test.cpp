@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <s2sim/scenarios/episode_log.h>
 #include <s2sim/scenarios/scene.h>
 
 #include "test_scenes.h"
@@ -85,6 +86,27 @@ TEST(Scene, ObjectsAtSampleFollowPresence) {
   EXPECT_EQ(late[1].type, ObjectType::kTrafficCone);
   EXPECT_EQ(sample_timestamp_us(s, 0), s.t0_us - 1'500'000);
   EXPECT_EQ(sample_timestamp_us(s, 65), s.t0_us + 5'000'000);
+}
+
+TEST(EpisodeLogOfScene, HoldsTheScenesSamplesAndAFiveSecondHorizon) {
+  const Scene scene = testing::make_scene(1);
+  const EpisodeLog log = episode_log_of_scene(scene);
+  EXPECT_EQ(log.scene_token, scene.token);
+  ASSERT_EQ(log.num_samples(), kNumSamples);
+  EXPECT_NEAR(log.horizon_s(), 5.0, 1e-12);
+  EXPECT_EQ(log.ego[40], scene.ego[40]);
+  ASSERT_EQ(log.objects.size(), scene.objects.size());
+  ASSERT_FALSE(log.objects.empty());
+  EXPECT_EQ(log.objects[0].token, scene.objects[0].token);
+  EXPECT_EQ(log.objects[0].samples.size(), std::size_t{kNumSamples});
+  EXPECT_EQ(log.objects[0].samples[65], scene.objects[0].samples[65]);
+  ASSERT_EQ(log.traffic_lights.size(), scene.traffic_lights.size());
+  for (std::size_t t = 0; t < log.traffic_lights.size(); ++t) {
+    for (int i = 0; i < kNumSamples; ++i) {
+      EXPECT_EQ(log.traffic_lights[t].red[static_cast<std::size_t>(i)] != 0,
+                scene.traffic_lights[t].red[static_cast<std::size_t>(i)]);
+    }
+  }
 }
 
 }  // namespace
