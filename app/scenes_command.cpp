@@ -14,6 +14,8 @@
 
 #include <unistd.h>
 
+#include <s2sim/scenarios/episode_generation.h>
+#include <s2sim/scenarios/episode_store.h>
 #include <s2sim/scenarios/scene.h>
 #include <s2sim/scenarios/scene_json.h>
 #include <s2sim/scenarios/scene_sequence.h>
@@ -271,6 +273,42 @@ void import_json(const std::string& file, const StoreArgs& a) {
               path.c_str(), hash.c_str());
 }
 
+struct EpisodesArgs {
+  StoreArgs store;
+  double horizon_s = 15.0;
+  int jobs = 0;
+  std::string out;
+  bool quiet = false;
+  bool force = false;
+};
+
+// Re-runs the logs of a stored split and stores every scene's episode log beside it.
+void episodes(const EpisodesArgs& a) {
+  const std::string store_file = store_path(a.store);
+  const std::string split_name = sc::SceneStore::open(store_file).metadata().split_name;
+  // The definition the store came from: the one named, else the store's split by name.
+  const std::string yaml =
+      sc::split_definition_file(a.store.split.ends_with(".yaml") ? a.store.split : split_name);
+  const sc::SplitDefinition def = sc::load_split_definition(yaml);
+  sc::EpisodeGenerationOptions options;
+  options.horizon_s = a.horizon_s;
+  options.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.output_file = a.out.empty() ? sc::default_episode_store_file(store_file) : a.out;
+  options.replace_existing = a.force;
+  options.progress = !a.quiet && ::isatty(2);
+  std::printf("episode logs of %s (%s): horizon %.1f s, %d worker processes\n", def.name.c_str(),
+              store_file.c_str(), options.horizon_s, options.jobs);
+  std::fflush(stdout);
+  const sc::EpisodeGenerationReport r = sc::generate_episode_logs(store_file, def, options);
+  std::printf(
+      "%s: %zu episodes from %zu logs in %.1f s, %.1f MB; mean horizon %.2f s, %zu shorter than "
+      "%.1f s (the ego's track ends)\n",
+      options.output_file.c_str(), r.episodes, r.logs, r.seconds,
+      static_cast<double>(r.file_bytes) / 1e6, r.mean_horizon_s, r.shorter_than_horizon,
+      options.horizon_s);
+}
+
 }  // namespace
 
 void add_scenes_command(CLI::App& app) {
@@ -292,6 +330,23 @@ void add_scenes_command(CLI::App& app) {
     generate(std::get<0>(*gen), std::get<1>(*gen), std::get<2>(*gen), std::get<3>(*gen),
              std::get<4>(*gen));
   });
+
+  auto ep = std::make_shared<EpisodesArgs>();
+  CLI::App* epc = scenes->add_subcommand(
+      "episodes", "Store every scene's log past its 5 s (closed-loop episodes) beside the split");
+  epc->add_option("--split", ep->store.split, "Split name, .yaml definition or .sqlite store")
+      ->required();
+  epc->add_option("--data", ep->store.data_dir,
+                  "Directory of the scene stores (default: scenarios/data in the source tree)");
+  epc->add_option("--horizon", ep->horizon_s, "Seconds after t0 (default 15, at least 5)")
+      ->check(CLI::Range(5.0, 3600.0));
+  epc->add_option("--jobs,-j", ep->jobs, "Worker processes (default 0: one per core)")
+      ->check(whole_in(0, 4096));
+  epc->add_option("--out", ep->out,
+                  "Episode store file (default: <store>.episodes.sqlite beside the scene store)");
+  epc->add_flag("--quiet,-q", ep->quiet, "No progress line");
+  epc->add_flag("--force", ep->force, "Replace an existing episode store");
+  epc->callback([ep] { episodes(*ep); });
 
   auto list_args = std::make_shared<StoreArgs>();
   CLI::App* l = scenes->add_subcommand("list", "List the scenes of a split");

@@ -3,13 +3,17 @@ s2sim_library(scenarios
     src/demand.cpp
     src/driving_command.cpp
     src/scene.cpp
+    src/episode_codec.cpp
+    src/episode_generation.cpp
     src/episode_log.cpp
+    src/episode_store.cpp
     src/scene_codec.cpp
     src/scene_json.cpp
     src/scene_mining.cpp
     src/scene_sequence.cpp
     src/scene_store.cpp
     src/sumo_conversion.cpp
+    src/sumo_session.cpp
     src/split_definition.cpp
     src/split_generation.cpp
     src/traffic_run.cpp

@@ -11,6 +11,7 @@ s2sim_library(sim
     src/oriented_box.cpp
     src/rollout.cpp
     src/trajectory_interpolation.cpp
+    src/worker_pool.cpp
   PUBLIC_DEPS nlohmann_json::nlohmann_json
   PRIVATE_DEPS Eigen3::Eigen OpenSSL::Crypto)
 target_include_directories(s2sim_sim PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

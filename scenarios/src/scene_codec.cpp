@@ -400,6 +400,18 @@ std::string scene_content_hash(const Scene& scene) {
   return sim::sha256_hex(encode_scene(scene));
 }
 
+double quantise_position(double v) {
+  return quantise(v, kPositionScale);
+}
+
+double quantise_heading_angle(double heading_rad) {
+  return quantise_heading(heading_rad);
+}
+
+double quantise_rate(double v) {
+  return quantise(v, kRateScale);
+}
+
 void quantise_for_storage(Scene& scene) {
   for (EgoSample& e : scene.ego) {
     e.x = quantise(e.x, kPositionScale);

@@ -9,6 +9,7 @@
 #include <s2sim/scenarios/scene_codec.h>
 #include <s2sim/scenarios/sumo_conversion.h>
 #include <s2sim/sim/content_hash.h>
+#include <s2sim/sim/input_error.h>
 #include <s2sim/sim/vehicle_parameters.h>
 
 namespace s2sim::scenarios {
@@ -33,9 +34,49 @@ double yaw_rate_at(const RecordedActor& a, int step) {
          ((after - before) * kStepLength_s);
 }
 
+// The logged ego at `step`: rear axle, heading, ego-frame dynamics (unquantised).
+EgoSample logged_ego_sample(const RecordedActor& ego, int step) {
+  const ActorSample& s = ego.at(step);
+  const double heading = heading_at(ego, step);
+  const sim::Pose2 rear = conv::rear_axle_from_front_bumper({s.x, s.y}, heading);
+  const auto d = conv::ego_frame_dynamics(s.speed_mps, s.acceleration_mps2, yaw_rate_at(ego, step));
+  return {rear.x, rear.y, heading, d.vx, d.vy, d.ax, d.ay};
+}
+
 // A red signal for SUMO state characters r/R (red) and u (red-yellow: still stop).
 bool is_red(char state) {
   return state == 'r' || state == 'R' || state == 'u';
+}
+
+// A signalised lane connector of the map (its id is the scorer's) and its light in the log.
+struct SignalLink {
+  std::uint32_t lane;
+  std::size_t light;
+  int link_index;
+};
+
+std::vector<SignalLink> signal_links(const RecordedLog& log, const maps::Map& map) {
+  std::vector<SignalLink> links;
+  for (std::uint32_t l = 0; l < map.lanes().size(); ++l) {
+    const maps::Lane& lane = map.lanes()[l];
+    if (!lane.is_connector || lane.traffic_light.empty() || lane.link_index < 0) continue;
+    const auto tl =
+        std::find_if(log.traffic_lights.begin(), log.traffic_lights.end(),
+                     [&](const RecordedTrafficLight& t) { return t.id == lane.traffic_light; });
+    if (tl == log.traffic_lights.end()) continue;
+    links.push_back(
+        {l, static_cast<std::size_t>(tl - log.traffic_lights.begin()), lane.link_index});
+  }
+  return links;
+}
+
+// Whether link `link` is red at `step` (false outside the recorded steps).
+bool red_at(const RecordedLog& log, const SignalLink& link, int step) {
+  const auto& states = log.traffic_lights[link.light].states;
+  if (step < 1 || step > static_cast<int>(states.size())) return false;
+  const std::string& state = states[static_cast<std::size_t>(step - 1)];
+  return static_cast<std::size_t>(link.link_index) < state.size() &&
+         is_red(state[static_cast<std::size_t>(link.link_index)]);
 }
 
 struct EgoFrame {
@@ -181,23 +222,7 @@ std::vector<Scene> mine_scenes(const RecordedLog& log, const maps::Map& map,
   const int burst = std::clamp(settings.burst_scenes, 1, spacing / 5);
   const sim::VehicleParameters pacifica = sim::pacifica_parameters();
 
-  // Signalised lane connectors of the map (their ids are the scorer's): (lane, light, link).
-  struct SignalLink {
-    std::uint32_t lane;
-    std::size_t light;
-    int link_index;
-  };
-  std::vector<SignalLink> links;
-  for (std::uint32_t l = 0; l < map.lanes().size(); ++l) {
-    const maps::Lane& lane = map.lanes()[l];
-    if (!lane.is_connector || lane.traffic_light.empty() || lane.link_index < 0) continue;
-    const auto tl =
-        std::find_if(log.traffic_lights.begin(), log.traffic_lights.end(),
-                     [&](const RecordedTrafficLight& t) { return t.id == lane.traffic_light; });
-    if (tl == log.traffic_lights.end()) continue;
-    links.push_back(
-        {l, static_cast<std::size_t>(tl - log.traffic_lights.begin()), lane.link_index});
-  }
+  const std::vector<SignalLink> links = signal_links(log, map);
 
   std::unordered_map<const RecordedActor*, std::vector<std::size_t>> walks;
   // Box centres and headings of every actor at every step, computed once per log: each scene
@@ -249,13 +274,9 @@ std::vector<Scene> mine_scenes(const RecordedLog& log, const maps::Map& map,
       scene.token = scene_token(log.log_name, ego->id, scene.t0_us);
       double travel = 0.0;
       for (int i = 0; i < kNumSamples; ++i) {
-        const int step = s0 + i;
-        const ActorSample& s = ego->at(step);
-        const double heading = heading_at(*ego, step);
-        const sim::Pose2 rear = conv::rear_axle_from_front_bumper({s.x, s.y}, heading);
-        const auto d =
-            conv::ego_frame_dynamics(s.speed_mps, s.acceleration_mps2, yaw_rate_at(*ego, step));
-        scene.ego[static_cast<std::size_t>(i)] = {rear.x, rear.y, heading, d.vx, d.vy, d.ax, d.ay};
+        const EgoSample e = logged_ego_sample(*ego, s0 + i);
+        scene.ego[static_cast<std::size_t>(i)] = e;
+        const sim::Point2 rear{e.x, e.y};
         if (i > 0) {
           const EgoSample& p = scene.ego[static_cast<std::size_t>(i - 1)];
           travel += std::hypot(rear.x - p.x, rear.y - p.y);
@@ -345,15 +366,8 @@ std::vector<Scene> mine_scenes(const RecordedLog& log, const maps::Map& map,
           continue;
         }
         TrafficLightTrack tl{via.id, {}};
-        const auto& states = log.traffic_lights[link.light].states;
-        for (int i = 0; i < kNumSamples; ++i) {
-          const int step = s0 + i;
-          if (step < 1 || step > static_cast<int>(states.size())) continue;
-          const std::string& state = states[static_cast<std::size_t>(step - 1)];
-          tl.red[static_cast<std::size_t>(i)] =
-              static_cast<std::size_t>(link.link_index) < state.size() &&
-              is_red(state[static_cast<std::size_t>(link.link_index)]);
-        }
+        for (int i = 0; i < kNumSamples; ++i)
+          tl.red[static_cast<std::size_t>(i)] = red_at(log, link, s0 + i);
         scene.traffic_lights.push_back(std::move(tl));
       }
 
@@ -380,6 +394,158 @@ std::vector<Scene> mine_scenes(const RecordedLog& log, const maps::Map& map,
   }
   if (counts) *counts += local;
   return scenes;
+}
+
+EpisodeLog cut_episode_log(const RecordedLog& log, const maps::Map& map,
+                           const MiningSettings& settings, const std::string& ego_id,
+                           std::int64_t t0_us, double horizon_s) {
+  const auto ego_it = std::find_if(
+      log.actors.begin(), log.actors.end(),
+      [&](const RecordedActor& a) { return a.kind == ActorKind::kVehicle && a.id == ego_id; });
+  const int t0 = static_cast<int>(t0_us / kSampleInterval_us);
+  const int s0 = t0 - kSamplesBefore;
+  if (ego_it == log.actors.end() || !ego_it->present_at(s0) ||
+      !ego_it->present_at(t0 + kSamplesAfter)) {
+    throw InputError(log.log_name + ": vehicle " + ego_id +
+                     " is not in the log for the whole window of a scene at t0_us " +
+                     std::to_string(t0_us));
+  }
+  const RecordedActor& ego = *ego_it;
+  const int wanted_last = t0 + static_cast<int>(std::lround(horizon_s / kStepLength_s));
+  const int s_last =
+      std::max(t0 + kSamplesAfter,
+               std::min(wanted_last, ego.first_step + static_cast<int>(ego.samples.size()) - 1));
+  const int num_samples = s_last - s0 + 1;
+
+  EpisodeLog episode;
+  episode.scene_token = scene_token(log.log_name, ego.id, t0_us);
+  std::vector<EgoFrame> squares;
+  for (int step = s0; step <= s_last; ++step) {
+    EgoSample e = logged_ego_sample(ego, step);
+    squares.push_back(
+        {e.x, e.y, std::cos(e.heading), std::sin(e.heading), settings.square_half_size_m});
+    e = {quantise_position(e.x), quantise_position(e.y), quantise_heading_angle(e.heading),
+         quantise_rate(e.vx),    quantise_rate(e.vy),    quantise_rate(e.ax),
+         quantise_rate(e.ay)};
+    episode.ego.push_back(e);
+  }
+  const EgoFrame& scene_square = squares[kCurrentSample];
+  const auto in_any_square = [&](double x, double y) {
+    return std::any_of(squares.begin(), squares.end(),
+                       [&](const EgoFrame& f) { return f.contains(x, y); });
+  };
+
+  for (const RecordedActor& other : log.actors) {
+    if (&other == &ego) continue;
+    const int a_first = std::max(s0, other.first_step);
+    const int a_last =
+        std::min(s_last, other.first_step + static_cast<int>(other.samples.size()) - 1);
+    if (a_first > a_last) continue;
+    std::vector<sim::Pose2> centres;
+    for (int step = a_first; step <= a_last; ++step) {
+      const ActorSample& s = other.at(step);
+      centres.push_back(conv::box_centre_from_front_bumper(
+          {s.x, s.y}, conv::heading_from_compass_deg(s.angle_deg), other.length_m));
+    }
+    const auto centre_at = [&](int step) -> const sim::Pose2& {
+      return centres[static_cast<std::size_t>(step - a_first)];
+    };
+    // The scene's rule (the t0 square, t0..+5 s) or the square around the ego of the sample.
+    bool inside = false;
+    for (int step = std::max(a_first, t0); step <= std::min(a_last, t0 + kSamplesAfter) && !inside;
+         ++step) {
+      inside = scene_square.contains(centre_at(step).x, centre_at(step).y);
+    }
+    for (int step = a_first; step <= a_last && !inside; ++step) {
+      inside = squares[static_cast<std::size_t>(step - s0)].contains(centre_at(step).x,
+                                                                     centre_at(step).y);
+    }
+    if (!inside) continue;
+    EpisodeObjectTrack track{
+        other.id,       other.object_type,
+        other.length_m, other.width_m,
+        other.height_m, std::vector<ObjectSample>(static_cast<std::size_t>(num_samples))};
+    for (int step = a_first; step <= a_last; ++step) {
+      const sim::Pose2& c = centre_at(step);
+      const sim::Point2 v = conv::global_velocity(other.at(step).speed_mps, c.heading);
+      track.samples[static_cast<std::size_t>(step - s0)] = {true,
+                                                            quantise_position(c.x),
+                                                            quantise_position(c.y),
+                                                            quantise_heading_angle(c.heading),
+                                                            quantise_rate(v.x),
+                                                            quantise_rate(v.y)};
+    }
+    episode.objects.push_back(std::move(track));
+  }
+  for (const StaticObstacle& o : log.static_obstacles) {
+    if (!scene_square.contains(o.centre.x, o.centre.y) && !in_any_square(o.centre.x, o.centre.y)) {
+      continue;
+    }
+    const ObjectSample at_rest{true,
+                               quantise_position(o.centre.x),
+                               quantise_position(o.centre.y),
+                               quantise_heading_angle(o.centre.heading),
+                               0,
+                               0};
+    episode.objects.push_back(
+        {o.id, o.type, o.length_m, o.width_m, o.height_m,
+         std::vector<ObjectSample>(static_cast<std::size_t>(num_samples), at_rest)});
+  }
+  for (const SignalLink& link : signal_links(log, map)) {
+    const maps::Lane& via = map.lanes()[link.lane];
+    if (std::none_of(via.centreline.begin(), via.centreline.end(),
+                     [&](const sim::Point2& p) { return in_any_square(p.x, p.y); })) {
+      continue;
+    }
+    EpisodeTrafficLightTrack tl{via.id, {}};
+    for (int step = s0; step <= s_last; ++step) tl.red.push_back(red_at(log, link, step) ? 1 : 0);
+    episode.traffic_lights.push_back(std::move(tl));
+  }
+  return episode;
+}
+
+void check_episode_matches_scene(const EpisodeLog& episode, const Scene& scene,
+                                 const std::string& context) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError(context + ": scene " + scene.token +
+                     ": the re-simulated log differs from the stored scene (" + what +
+                     "): the store was not generated by this s2sim and SUMO from its split");
+  };
+  if (episode.num_samples() < kNumSamples) fail("fewer than 66 samples");
+  for (int i = 0; i < kNumSamples; ++i) {
+    if (!(episode.ego[static_cast<std::size_t>(i)] == scene.ego[static_cast<std::size_t>(i)])) {
+      fail("ego at sample " + std::to_string(i));
+    }
+  }
+  for (const ObjectTrack& track : scene.objects) {
+    const auto it =
+        std::find_if(episode.objects.begin(), episode.objects.end(),
+                     [&](const EpisodeObjectTrack& t) { return t.token == track.token; });
+    if (it == episode.objects.end()) fail("object " + track.token + " is missing");
+    if (it->type != track.type || it->length != track.length || it->width != track.width ||
+        it->height != track.height) {
+      fail("object " + track.token + ": type or size");
+    }
+    for (int i = 0; i < kNumSamples; ++i) {
+      if (!(it->samples[static_cast<std::size_t>(i)] ==
+            track.samples[static_cast<std::size_t>(i)])) {
+        fail("object " + track.token + " at sample " + std::to_string(i));
+      }
+    }
+  }
+  for (const TrafficLightTrack& track : scene.traffic_lights) {
+    const auto it = std::find_if(episode.traffic_lights.begin(), episode.traffic_lights.end(),
+                                 [&](const EpisodeTrafficLightTrack& t) {
+                                   return t.lane_connector_id == track.lane_connector_id;
+                                 });
+    if (it == episode.traffic_lights.end())
+      fail("traffic light " + track.lane_connector_id + " is missing");
+    for (int i = 0; i < kNumSamples; ++i) {
+      if ((it->red[static_cast<std::size_t>(i)] != 0) != track.red[static_cast<std::size_t>(i)]) {
+        fail("traffic light " + track.lane_connector_id + " at sample " + std::to_string(i));
+      }
+    }
+  }
 }
 
 }  // namespace s2sim::scenarios

@@ -1,7 +1,6 @@
 #include "s2sim/scenarios/split_generation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,10 +10,6 @@
 #include <sstream>
 #include <tuple>
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <s2sim/maps/map_store.h>
 #include <s2sim/scenarios/demand.h>
 #include <s2sim/scenarios/scene_codec.h>
@@ -22,6 +17,7 @@
 #include <s2sim/scenarios/traffic_run.h>
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/version.h>
+#include <s2sim/sim/worker_pool.h>
 
 namespace s2sim::scenarios {
 namespace {
@@ -30,11 +26,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr char kLogFileMagic[8] = {'S', '2', 'S', 'L', 'O', 'G', '0', '2'};
-
-std::atomic<int> g_interrupted{0};
-void on_signal(int signal) {
-  g_interrupted = signal;
-}
 
 void put_u64(std::ostream& out, std::uint64_t v) {
   char b[8];
@@ -129,65 +120,6 @@ std::string format_duration(double seconds) {
 
 constexpr std::string_view kWorkPrefix = ".s2sim-generate-";
 
-// Work directories `.s2sim-generate-<pid>-XXXXXX` in `parent` whose generating process is gone
-// (killed with SIGKILL, which no clean-up survives) are removed.
-void remove_stale_work_directories(const std::string& parent) {
-  std::error_code ec;
-  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(kWorkPrefix, 0) != 0) continue;
-    const std::string rest = name.substr(kWorkPrefix.size());
-    const std::size_t dash = rest.find('-');
-    if (dash == 0 || dash == std::string::npos) continue;  // not ours, or of an older s2sim
-    const std::string pid_text = rest.substr(0, dash);
-    if (pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
-    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
-      std::error_code ignored;
-      fs::remove_all(it->path(), ignored);
-    }
-  }
-}
-
-// Removes the work directory on every exit path.
-struct WorkDirectory {
-  std::string path;
-  explicit WorkDirectory(const std::string& parent) {
-    fs::create_directories(parent);
-    remove_stale_work_directories(parent);
-    std::string tmpl =
-        parent + "/" + std::string(kWorkPrefix) + std::to_string(::getpid()) + "-XXXXXX";
-    if (!::mkdtemp(tmpl.data())) {
-      throw std::runtime_error(parent +
-                               ": cannot create a work directory: " + std::strerror(errno));
-    }
-    path = tmpl;
-  }
-  ~WorkDirectory() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-// Restores the previous SIGINT/SIGTERM handlers on exit.
-struct SignalGuard {
-  struct sigaction old_int {
-  }, old_term{};
-  SignalGuard() {
-    g_interrupted = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-  }
-};
-
 // Which of a log's mined scenes pass the filter stage: whole bursts in progressive order until
 // `until_passed` scenes passed (0: all). Counts drops and unassessed scenes into `r`.
 std::vector<bool> apply_filter_stage(const std::vector<Scene>& scenes, const maps::Map& map,
@@ -220,35 +152,19 @@ std::vector<bool> apply_filter_stage(const std::vector<Scene>& scenes, const map
   return keep;
 }
 
-[[noreturn]] void run_worker(const LogSpec& log, const maps::Map& map, const MiningSettings& mining,
-                             const SceneFilterStage& filter, std::size_t filter_until_passed,
-                             const std::string& out_file, const std::string& err_file) {
-  signal(SIGINT, SIG_DFL);
-  signal(SIGTERM, SIG_DFL);
-  int code = 0;
-  std::string message;
-  try {
-    LogResult r;
-    const std::vector<Scene> scenes =
-        generate_log_scenes(log, map, mining, &r.counts, &r.sumo_version);
-    const std::vector<bool> keep =
-        apply_filter_stage(scenes, map, mining, filter, filter_until_passed, r);
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      if (keep[i]) r.encoded_scenes.push_back(encode_scene(scenes[i]));
-    }
-    write_log_result(out_file, r);
-  } catch (const InputError& e) {
-    code = 3;
-    message = std::string("I") + e.what();
-  } catch (const std::exception& e) {
-    code = 4;
-    message = std::string("E") + log.name + ": " + e.what();
+// In the worker process of log `log`: its scenes through the filter stage, to `out_file`.
+void run_log_job(const LogSpec& log, const maps::Map& map, const MiningSettings& mining,
+                 const SceneFilterStage& filter, std::size_t filter_until_passed,
+                 const std::string& out_file) {
+  LogResult r;
+  const std::vector<Scene> scenes =
+      generate_log_scenes(log, map, mining, &r.counts, &r.sumo_version);
+  const std::vector<bool> keep =
+      apply_filter_stage(scenes, map, mining, filter, filter_until_passed, r);
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (keep[i]) r.encoded_scenes.push_back(encode_scene(scenes[i]));
   }
-  if (code != 0) {
-    std::ofstream(err_file) << message;
-  }
-  std::fflush(nullptr);
-  ::_exit(code);
+  write_log_result(out_file, r);
 }
 
 // "candidates=N kept=N not_moving=N ... selected=N" then "dropped.<rule>=N" per filter rule.
@@ -264,15 +180,7 @@ std::string generation_counts_text(const GenerationReport& r) {
 
 }  // namespace
 
-std::vector<Scene> generate_log_scenes(const LogSpec& log, const MiningSettings& mining,
-                                       MiningCounts* counts, std::string* sumo_version_out) {
-  const maps::LoadedMap loaded = maps::load_map(log.net_file);
-  return generate_log_scenes(log, loaded.map, mining, counts, sumo_version_out);
-}
-
-std::vector<Scene> generate_log_scenes(const LogSpec& log, const maps::Map& map,
-                                       const MiningSettings& mining, MiningCounts* counts,
-                                       std::string* sumo_version_out) {
+RecordedLog run_log_traffic(const LogSpec& log, const maps::Map& map) {
   const Demand demand = generate_demand(map, log.demand, log.seed, log.duration_s);
   TrafficRunInputs inputs;
   inputs.log_name = log.name;
@@ -285,7 +193,19 @@ std::vector<Scene> generate_log_scenes(const LogSpec& log, const maps::Map& map,
   inputs.walks = demand.walks;
   inputs.seed = log.seed;
   inputs.duration_s = log.duration_s;
-  const RecordedLog recorded = run_traffic(inputs);
+  return run_traffic(inputs);
+}
+
+std::vector<Scene> generate_log_scenes(const LogSpec& log, const MiningSettings& mining,
+                                       MiningCounts* counts, std::string* sumo_version_out) {
+  const maps::LoadedMap loaded = maps::load_map(log.net_file);
+  return generate_log_scenes(log, loaded.map, mining, counts, sumo_version_out);
+}
+
+std::vector<Scene> generate_log_scenes(const LogSpec& log, const maps::Map& map,
+                                       const MiningSettings& mining, MiningCounts* counts,
+                                       std::string* sumo_version_out) {
+  const RecordedLog recorded = run_log_traffic(log, map);
   if (sumo_version_out) *sumo_version_out = recorded.sumo_version;
   return mine_scenes(recorded, map, mining, counts);
 }
@@ -381,10 +301,11 @@ GenerationReport generate_split(const SplitDefinition& split, const GenerationOp
       out_path.has_parent_path() ? out_path.parent_path().string() : std::string(".");
   // Interrupts are caught from here on, so that Ctrl-C while a big map is imported (LuST: 8 s
   // without the compiled-map cache) also ends in the clean "nothing was written" error.
-  SignalGuard signals;
+  sim::InterruptGuard interrupts;
+  const std::string interrupted_message =
+      split.name + ": generation interrupted; nothing was written";
   const auto stop_if_interrupted = [&] {
-    if (g_interrupted)
-      throw InputError(split.name + ": generation interrupted; nothing was written");
+    if (interrupts.interrupted()) throw InputError(interrupted_message);
   };
   // Every map once, before forking: the workers share it (copy-on-write) instead of loading it
   // per log.
@@ -396,28 +317,16 @@ GenerationReport generate_split(const SplitDefinition& split, const GenerationOp
     }
   }
   stop_if_interrupted();
-  WorkDirectory work(out_dir);
-  const int jobs = std::max(1, options.jobs);
+  sim::WorkDirectory work(out_dir, kWorkPrefix);
   const std::size_t n = split.logs.size();
   const std::size_t filter_until_passed = options.filter_until_passed > 0 || n == 0
                                               ? options.filter_until_passed
                                               : 2 * ((split.target_scenes + n - 1) / n);
-  const auto result_file = [&](std::size_t i) {
-    return work.path + "/log-" + std::to_string(i) + ".bin";
-  };
-  const auto error_file = [&](std::size_t i) {
-    return work.path + "/log-" + std::to_string(i) + ".err";
-  };
+  const auto result_file = [&](std::size_t i) { return sim::worker_output_file(work.path(), i); };
 
   GenerationReport report;
   report.logs = n;
-  std::map<pid_t, std::size_t> running;
-  const auto stop_all = [&] {
-    for (const auto& [pid, index] : running) ::kill(pid, SIGTERM);
-    for (const auto& [pid, index] : running) ::waitpid(pid, nullptr, 0);
-    running.clear();
-  };
-  std::size_t next = 0, done = 0, mined = 0;
+  std::size_t done = 0, mined = 0;
   const auto show_progress = [&] {
     if (!options.progress) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -427,63 +336,26 @@ GenerationReport generate_split(const SplitDefinition& split, const GenerationOp
                  split.name.c_str(), done, n, mined, rate, format_duration(eta).c_str());
     std::fflush(stderr);
   };
-  std::fflush(nullptr);
-  while (next < n || !running.empty()) {
-    if (g_interrupted) {
-      stop_all();
-      stop_if_interrupted();
-    }
-    while (static_cast<int>(running.size()) < jobs && next < n) {
-      const pid_t pid = ::fork();
-      if (pid < 0) {
-        stop_all();
-        throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      }
-      if (pid == 0) {
-        const LogSpec& log = split.logs[next];
-        run_worker(log, loaded_maps.at(log.net_file).map, split.mining, options.filter,
-                   filter_until_passed, result_file(next), error_file(next));
-      }
-      running[pid] = next++;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR && g_interrupted) {
-        stop_all();
-        throw InputError(split.name + ": generation interrupted; nothing was written");
-      }
-      if (errno == EINTR) continue;
-      stop_all();
-      throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
-    }
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const std::size_t index = it->second;
-    running.erase(it);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      stop_all();
-      stop_if_interrupted();  // Ctrl-C reaches the workers too: not a worker failure
-      std::string message;
-      std::ifstream err(error_file(index));
-      std::getline(err, message, '\0');
-      if (message.size() > 1 && message[0] == 'I') throw InputError(message.substr(1));
-      if (message.size() > 1) throw std::runtime_error(message.substr(1));
-      throw std::runtime_error(split.logs[index].name + ": the worker process died (" +
-                               (WIFSIGNALED(status)
-                                    ? "signal " + std::to_string(WTERMSIG(status))
-                                    : "exit " + std::to_string(WEXITSTATUS(status))) +
-                               ")");
-    }
+  sim::WorkerPoolJobs jobs;
+  jobs.count = n;
+  jobs.processes = options.jobs;
+  jobs.work_directory = work.path();
+  jobs.interrupted_message = interrupted_message;
+  jobs.job_name = [&](std::size_t i) { return split.logs[i].name; };
+  jobs.run = [&](std::size_t i, const std::string& out_file) {
+    const LogSpec& log = split.logs[i];
+    run_log_job(log, loaded_maps.at(log.net_file).map, split.mining, options.filter,
+                filter_until_passed, out_file);
+  };
+  jobs.finished = [&](std::size_t, const std::string& file) {
     ++done;
-    {
-      std::ifstream in(result_file(index), std::ios::binary);
-      in.seekg(static_cast<std::streamoff>(sizeof kLogFileMagic + 6 * 8));
-      std::ignore = get_string(in, result_file(index));  // the SUMO version
-      mined += static_cast<std::size_t>(get_u64(in, result_file(index)));
-    }
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(sizeof kLogFileMagic + 6 * 8));
+    std::ignore = get_string(in, file);  // the SUMO version
+    mined += static_cast<std::size_t>(get_u64(in, file));
     show_progress();
-  }
+  };
+  sim::run_worker_pool(jobs, interrupts);
   if (options.progress) std::fprintf(stderr, "\n");
 
   // Pass 1: counts and (t0, token) of every scene the filter stage kept.

@@ -11,3 +11,8 @@ s2sim_test(test_sim_atomic_file
   SOURCES
     atomic_file_test.cpp
   LIBS s2sim_sim)
+
+s2sim_test(test_sim_worker_pool
+  SOURCES
+    worker_pool_test.cpp
+  LIBS s2sim_sim)

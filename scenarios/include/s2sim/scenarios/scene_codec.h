@@ -25,6 +25,11 @@ std::string scene_content_hash(const Scene& scene);
 // to 1 microradian, velocities and accelerations to 0.1 mm/s (s^2). Far below anything a
 // policy or the scorer can resolve, and it makes generated scenes ~4x smaller.
 void quantise_for_storage(Scene& scene);
+// The same grid for single values, for other stored records cut from the same logs (episode
+// logs), so that they agree with the scenes bit for bit.
+double quantise_position(double v);
+double quantise_heading_angle(double heading_rad);
+double quantise_rate(double v);
 
 // The largest t0_us a scene may have: 2^62 us (146,000 years), so that every sample's timestamp
 // (t0_us -1.5 s .. +5 s) and any sum of two of them fits an int64.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <s2sim/maps/map.h>
+#include <s2sim/scenarios/episode_log.h>
 #include <s2sim/scenarios/scene.h>
 #include <s2sim/scenarios/traffic_run.h>
 
@@ -39,6 +40,24 @@ struct MiningCounts {
 // area, lane graph, signalised lane connectors).
 std::vector<Scene> mine_scenes(const RecordedLog& log, const maps::Map& map,
                                const MiningSettings& settings, MiningCounts* counts = nullptr);
+
+// The episode log of the scene of `ego_id` at `t0_us`, cut from the log the scene was mined from:
+// samples from t0 - 1.5 s to t0 + horizon_s, fewer where the ego's track ends first (its
+// horizon_s() is the real one). Objects: every actor and static obstacle the scene holds (in the
+// square around the t0 ego at some sample from t0 to +5 s) and every one inside the square
+// around the logged ego at any sample of the episode, in the scene's order; traffic lights of
+// every signalised lane connector with a centreline point in one of those squares. Values are
+// on the scene store's grid, so samples 0..65 equal the stored scene's. Throws InputError if the
+// ego is not in the log for the whole -1.5..+5 s window.
+EpisodeLog cut_episode_log(const RecordedLog& log, const maps::Map& map,
+                           const MiningSettings& settings, const std::string& ego_id,
+                           std::int64_t t0_us, double horizon_s);
+
+// Throws InputError naming `context` and the scene where samples 0..65 of `episode` differ from
+// the scene's (the ego, each of the scene's objects and traffic lights): the re-simulation is
+// then not the scene's log.
+void check_episode_matches_scene(const EpisodeLog& episode, const Scene& scene,
+                                 const std::string& context);
 
 // The first t0 (in steps of 0.1 s) of the burst a scene at `t0_us` belongs to.
 std::int64_t burst_start_us(std::int64_t t0_us, const MiningSettings& settings);

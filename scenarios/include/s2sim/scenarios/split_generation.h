@@ -8,8 +8,13 @@
 #include <s2sim/scenarios/scene.h>
 #include <s2sim/scenarios/scene_mining.h>
 #include <s2sim/scenarios/split_definition.h>
+#include <s2sim/scenarios/traffic_run.h>
 
 namespace s2sim::scenarios {
+
+// Runs one log's traffic in this process: its demand, then SUMO through libsumo. Deterministic
+// from the log spec (and the SUMO version), so a stored split's logs can be run again.
+RecordedLog run_log_traffic(const LogSpec& log, const maps::Map& map);
 
 // Runs one log in this process (SUMO through libsumo) and returns its scenes in (ego, t0) order.
 // The first form loads the log's map (maps::load_map, through the compiled-map cache).

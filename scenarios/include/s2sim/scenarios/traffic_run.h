@@ -7,20 +7,14 @@
 
 #include <s2sim/scenarios/demand.h>
 #include <s2sim/scenarios/scene.h>
+#include <s2sim/scenarios/sumo_session.h>
 
 namespace s2sim::scenarios {
 
 // A traffic run ("log"): one map, one demand, one duration, driven by SUMO in this process at
-// 0.1 s steps. libsumo allows one simulation per process: never call run_traffic from two
-// threads, and run parallel logs in separate processes (split_generation.h does).
-inline constexpr double kStepLength_s = 0.1;
-
-// SUMO's sublane model (`--lateral-resolution`): without it SUMO moves a vehicle into the next
-// lane within one 0.1 s step, a lateral jump of a lane width that no human drives and that broke
-// the logged human's comfort. With it a lane change is a lateral motion at a bounded lateral
-// speed (the vTypes' maxSpeedLat, demand.cpp) over a few seconds. 0.8 m: a quarter of a 3.2 m
-// lane, fine enough for cars, bicycles and trucks to share and pass within lanes.
-inline constexpr double kLateralResolution_m = 0.8;
+// 0.1 s steps (kStepLength_s) through a SumoSession. libsumo allows one simulation per process:
+// never call run_traffic from two threads, and run parallel logs in separate processes
+// (split_generation.h does).
 
 // A speed command applied to one vehicle when the simulation reaches `time_s`: SUMO's
 // Vehicle.slowDown, a linear speed change to `speed_mps` over `duration_s`.
@@ -63,11 +57,7 @@ struct ActorSample {
 };
 
 // A vehicle's first parking stop as SUMO planned it at insertion.
-struct RecordedParkingStop {
-  std::string lane;
-  double end_position_m = 0.0;
-  std::string parking_area;  // empty: a roadside stop
-};
+using RecordedParkingStop = SumoParkingStop;
 
 enum class ActorKind : std::uint8_t { kVehicle, kPerson };
 
@@ -113,8 +103,5 @@ struct RecordedLog {
 
 // Runs SUMO through libsumo. Throws InputError if SUMO rejects the network or the routes.
 RecordedLog run_traffic(const TrafficRunInputs& inputs);
-
-// "SUMO 1.15.0" (from libsumo; no simulation needed).
-std::string sumo_version();
 
 }  // namespace s2sim::scenarios

@@ -1,0 +1,149 @@
+// Episode logs of a tiny split (one 40 s grid3 log): re-simulated through the worker pool,
+// checked against the stored scenes, byte-identical for any number of workers.
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include <s2sim/scenarios/episode_generation.h>
+#include <s2sim/scenarios/episode_store.h>
+#include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scenarios/split_definition.h>
+#include <s2sim/scenarios/split_generation.h>
+#include <s2sim/sim/input_error.h>
+
+#include "test_scenes.h"
+
+namespace s2sim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSplit = R"(name: tiny
+target_scenes: 8
+scene_spacing_s: 2.0
+warmup_s: 20
+logs:
+  - map: grid3
+    seeds: [1]
+    duration_s: 40
+)";
+
+std::string bytes_of(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// One generated split for the suite: generation is most of its time.
+class EpisodeGeneration : public ::testing::Test {
+ protected:
+  struct TinySplit {
+    testing::TempDir dir;
+    SplitDefinition def;
+    std::string store;
+  };
+  static void SetUpTestSuite() {
+    split_ = new TinySplit;
+    std::ofstream(split_->dir.file("tiny.yaml")) << kSplit;
+    split_->def = load_split_definition(split_->dir.file("tiny.yaml"),
+                                        {{std::string(S2SIM_SOURCE_DIR) + "/tests/data/maps"}});
+    split_->store = split_->dir.file("tiny.sqlite");
+    GenerationOptions options;
+    options.output_file = split_->store;
+    generate_split(split_->def, options);
+  }
+  static void TearDownTestSuite() {
+    delete split_;
+    split_ = nullptr;
+  }
+  static EpisodeGenerationReport episodes(const std::string& out, int jobs) {
+    EpisodeGenerationOptions options;
+    options.output_file = out;
+    options.jobs = jobs;
+    return generate_episode_logs(split_->store, split_->def, options);
+  }
+  static TinySplit* split_;
+};
+
+EpisodeGeneration::TinySplit* EpisodeGeneration::split_ = nullptr;
+
+TEST_F(EpisodeGeneration, EveryStoredSceneGetsItsLongerLog) {
+  const TinySplit& split = *split_;
+  const EpisodeGenerationReport one = episodes(split.dir.file("one.episodes.sqlite"), 1);
+  const EpisodeGenerationReport two = episodes(split.dir.file("two.episodes.sqlite"), 2);
+  EXPECT_EQ(bytes_of(split.dir.file("one.episodes.sqlite")),
+            bytes_of(split.dir.file("two.episodes.sqlite")));
+  const SceneStore scenes = SceneStore::open(split.store);
+  EXPECT_EQ(one.logs, 1u);
+  EXPECT_EQ(one.episodes, scenes.size());
+  EXPECT_EQ(two.episodes, scenes.size());
+  const EpisodeStore store = EpisodeStore::open(split.dir.file("one.episodes.sqlite"));
+  EXPECT_EQ(store.metadata().split_hash, scenes.metadata().split_hash);
+  EXPECT_EQ(store.metadata().horizon_s, 15.0);
+  std::size_t full = 0, shorter = 0;
+  for (const SceneSummary& s : scenes.list()) {
+    const Scene scene = scenes.load(s.token);
+    const EpisodeLog e = store.load(s.token);
+    // The log ends at 40 s: the horizon is 15 s or what the ego's track holds after t0.
+    const double t0_s = static_cast<double>(s.t0_us) / 1e6;
+    EXPECT_LE(e.horizon_s(), std::min(15.0, 40.0 - t0_s) + 1e-9) << s.token;
+    EXPECT_GE(e.horizon_s(), 5.0 - 1e-9);
+    (e.horizon_s() > 15.0 - 1e-9 ? full : shorter) += 1;
+    check_episode_matches_scene(e, scene, "test");
+    EXPECT_GE(e.objects.size(), scene.objects.size());
+    EXPECT_GE(e.traffic_lights.size(), scene.traffic_lights.size());
+    for (const EpisodeObjectTrack& t : e.objects) EXPECT_EQ(t.samples.size(), e.ego.size());
+  }
+  EXPECT_GT(full, 0u);
+  EXPECT_GT(shorter, 0u);
+  EXPECT_EQ(one.shorter_than_horizon, shorter);
+  // Nothing but the stores is left in the folder.
+  for (const auto& entry : fs::directory_iterator(split.dir.path)) {
+    EXPECT_EQ(entry.path().filename().string().find(".s2sim-"), std::string::npos);
+  }
+}
+
+TEST_F(EpisodeGeneration, AStoredSceneTheLogDoesNotReproduceIsNamed) {
+  const TinySplit& split = *split_;
+  // The same store with the ego of its first scene moved 1 cm at sample 3.
+  const SceneStore original = SceneStore::open(split.store);
+  const std::string tampered = split.dir.file("tampered.sqlite");
+  const std::string first = original.list().front().token;
+  {
+    SceneStoreWriter writer(tampered, original.metadata());
+    for (const SceneSummary& s : original.list()) {
+      Scene scene = original.load(s.token);
+      if (s.token == first) scene.ego[3].x += 0.01;
+      writer.add(scene);
+    }
+    writer.commit();
+  }
+  EpisodeGenerationOptions options;
+  options.output_file = split.dir.file("t.episodes.sqlite");
+  try {
+    generate_episode_logs(tampered, split.def, options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), (tampered + ": scene " + first +
+                            ": the re-simulated log differs from the stored scene (ego at sample "
+                            "3): the store was not generated by this s2sim and SUMO from its split")
+                               .c_str());
+  }
+  EXPECT_FALSE(fs::exists(options.output_file));
+  // A store of another definition version is refused before anything runs.
+  SplitDefinition other = split.def;
+  other.definition_hash = std::string(64, '0');
+  try {
+    generate_episode_logs(split.store, other, options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("generated from another version of the split tiny"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace s2sim::scenarios
