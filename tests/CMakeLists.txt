@@ -1,4 +1,5 @@
 include(GoogleTest)
+set(S2SIM_TEST_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Where the project's shared reference material lives (NAVSIM vectors, real-world maps).
 set(S2SIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the repo")
@@ -20,10 +21,18 @@ function(s2sim_test name)
   if(NOT labels)
     set(labels unit)
   endif()
-  gtest_discover_tests(${name}
-    DISCOVERY_MODE PRE_TEST
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${labels}" TIMEOUT 900)
+  # One ctest test per GoogleTest suite (tests/cmake/add_gtest_suites.cmake says why).
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_suites_include.cmake")
+  file(GENERATE OUTPUT "${include_file}" CONTENT
+"set(S2SIM_SUITES_EXE [==[$<TARGET_FILE:${name}>]==])
+set(S2SIM_SUITES_TARGET [==[${name}]==])
+set(S2SIM_SUITES_LABELS [==[${labels}]==])
+set(S2SIM_SUITES_TIMEOUT 900)
+set(S2SIM_SUITES_WORKDIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+set(S2SIM_SUITES_CACHE [==[${CMAKE_CURRENT_BINARY_DIR}/${name}_suites.cmake]==])
+include([==[${S2SIM_TEST_SOURCE_DIR}/cmake/add_gtest_suites.cmake]==])
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endfunction()
 
 foreach(folder sim maps scenarios scoring sensors policy eval replay app python)

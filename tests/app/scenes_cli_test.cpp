@@ -181,7 +181,17 @@ TEST_F(ScenesCli, InterruptedGenerationLeavesNothing) {
             "2", "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  ::usleep(1'500'000);  // the workers are running SUMO
+  // Interrupt once the work directory exists (the maps are loaded and the workers start SUMO),
+  // not after a fixed delay, which on a busy machine could come before the signal handlers.
+  const auto working = [&] {
+    for (const auto& entry : fs::directory_iterator(out)) {
+      if (entry.path().filename().string().rfind(".s2sim-generate-", 0) == 0) return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < 1200 && !working(); ++i) ::usleep(100'000);
+  ASSERT_TRUE(working()) << "no work directory in " << out << " after 120 s";
+  ::usleep(500'000);  // the workers are running SUMO
   ::kill(pid, SIGINT);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);

@@ -194,7 +194,7 @@ TEST_F(StoredScenes, DifficultyFilteringDropsUnsolvableAndTrivialScenes) {
   EXPECT_LT(kept, counts[0]);
 }
 
-TEST(ConstantVelocity, NavsimsFloat32Poses) {
+TEST(ConstantVelocityOnStoredScenes, NavsimsFloat32Poses) {
   const RelativeTrajectory a = constant_velocity_trajectory(10.0, 0.0);
   ASSERT_EQ(a.poses.size(), 8u);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(a.poses[i].x, 5.0 * (i + 1));
