@@ -95,10 +95,10 @@ if(NOT S2SIM_GIT_REVISION)
   set(S2SIM_GIT_REVISION "unknown")
 endif()
 
-# Dependency direction: sim core <- maps <- scenarios <- {scoring, sensors} <- policy <- eval <-
+# Dependency direction: sim core <- maps <- scenarios <- {scoring, sensors} <- policy <- closed_loop <- eval <-
 # replay <- app (the CLI).
 # A folder joins the build as soon as it has a CMakeLists.txt.
-foreach(folder sim maps scenarios scoring sensors policy eval replay app)
+foreach(folder sim maps scenarios scoring sensors policy closed_loop eval replay app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -35,7 +35,7 @@ include([==[${S2SIM_TEST_SOURCE_DIR}/cmake/add_gtest_suites.cmake]==])
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endfunction()
 
-foreach(folder sim maps scenarios scoring sensors policy eval replay app python)
+foreach(folder sim maps scenarios scoring sensors policy closed_loop eval replay app python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

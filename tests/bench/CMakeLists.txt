@@ -70,3 +70,8 @@ if(S2SIM_WITH_TORCH)
   s2sim_warnings(bench_torchscript)
   add_dependencies(bench_torchscript torchscript_policy)
 endif()
+
+#   build/tests/bench/bench_closed_loop (closed-loop steps per second, log and idm agents)
+add_executable(bench_closed_loop bench_closed_loop.cpp)
+target_link_libraries(bench_closed_loop PRIVATE s2sim_closed_loop benchmark::benchmark)
+s2sim_warnings(bench_closed_loop)
