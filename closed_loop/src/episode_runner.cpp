@@ -116,10 +116,10 @@ Episode run_episode(const EpisodeWorld& world, policy::Policy& policy, Backgroun
   for (int k = 0; k < num_steps; ++k) {
     const sim::EgoState& now = episode.ego.back();
     if (k % replan_steps == 0) {
-      const scenarios::Scene view =
-          scene_at_step(scene, log, episode.ego, episode.agents, k);
+      const scenarios::Scene view = scene_at_step(scene, log, episode.ego, episode.agents, k);
       std::optional<scoring::PreparedScene> prepared;
-      if (prepare) prepared = scoring::prepare_scene(view, *world.map, scoring::ScorerVersion::kNavsimV1);
+      if (prepare)
+        prepared = scoring::prepare_scene(view, *world.map, scoring::ScorerVersion::kNavsimV1);
       policy::PrivilegedSceneInputs privileged;
       privileged.map = world.map;
       if (prepared) {
@@ -136,8 +136,8 @@ Episode run_episode(const EpisodeWorld& world, policy::Policy& policy, Backgroun
       const policy::Plan plan = policy.plan(obs);
       check_plan(plan, time_s);
       const sim::Pose2 origin{now.x, now.y, now.heading};
-      const std::vector<sim::Pose2> reference = sim::interpolate_relative_trajectory(
-          origin, plan.poses, plan.interval_s, view.t0_us);
+      const std::vector<sim::Pose2> reference =
+          sim::interpolate_relative_trajectory(origin, plan.poses, plan.interval_s, view.t0_us);
       tracker.set_reference(reference);
       plan_step = 0;
       PlanRecord record{k, time_s, plan.interval_s, {}};

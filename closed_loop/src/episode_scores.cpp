@@ -31,8 +31,7 @@ constexpr int kTtcLookaheadSteps = 9;  // TTC's largest projection, 0.9 s
 // NAVSIM's drivable map is a 200 m square around the ego at t0; an episode needs one around
 // every state it visits.
 constexpr double kMapMarginM = 100.0;
-constexpr double kProgressWeight = 5.0, kTtcWeight = 5.0, kSpeedWeight = 4.0,
-                 kComfortWeight = 2.0;
+constexpr double kProgressWeight = 5.0, kTtcWeight = 5.0, kSpeedWeight = 4.0, kComfortWeight = 2.0;
 
 std::shared_ptr<const scoring::DrivableMap> episode_map(const maps::Map& map,
                                                         std::span<const sim::EgoState> ego,
@@ -50,8 +49,8 @@ std::shared_ptr<const scoring::DrivableMap> episode_map(const maps::Map& map,
       maps::layer_bit(MapLayer::kCarparkArea);
   std::vector<std::uint32_t> hits;
   map.polygon_index().polygons_intersecting_box({min_x - kMapMarginM, min_y - kMapMarginM},
-                                                {max_x + kMapMarginM, max_y + kMapMarginM},
-                                                layers, hits);
+                                                {max_x + kMapMarginM, max_y + kMapMarginM}, layers,
+                                                hits);
   std::sort(hits.begin(), hits.end());
   hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
   return std::make_shared<scoring::DrivableMap>(map, std::move(hits), route_lanes);
@@ -68,8 +67,8 @@ scoring::Observation episode_observation(const Episode& episode) {
       const AgentTrack& t = episode.agent_tracks[a.track];
       if (id_of[a.track] < 0) {
         id_of[a.track] = static_cast<std::int32_t>(tracks.size());
-        tracks.push_back(scoring::make_track(t.token, t.type, a.center_global.heading, a.vx_mps,
-                                             a.vy_mps));
+        tracks.push_back(
+            scoring::make_track(t.token, t.type, a.center_global.heading, a.vx_mps, a.vy_mps));
       }
       frames[k].push_back(scoring::make_object_polygon(static_cast<std::uint32_t>(id_of[a.track]),
                                                        a.center_global, t.length_m, t.width_m));
@@ -79,7 +78,8 @@ scoring::Observation episode_observation(const Episode& episode) {
   obs.occupancy = std::make_shared<scoring::OccupancyMaps>(
       std::move(tracks), std::move(frames), scoring::Point2{episode.ego[0].x, episode.ego[0].y});
   obs.frame_of_step.resize(episode.agents.size());
-  for (std::size_t k = 0; k < episode.agents.size(); ++k) obs.frame_of_step[k] = static_cast<int>(k);
+  for (std::size_t k = 0; k < episode.agents.size(); ++k)
+    obs.frame_of_step[k] = static_cast<int>(k);
   return obs;
 }
 
@@ -226,10 +226,10 @@ EpisodeScores score_episode(const Episode& episode, const EpisodeScoringInputs& 
           track.token, track.type, agent.center_global.heading, agent.vx_mps, agent.vy_mps);
       const CollisionType type =
           scoring::classify_collision(states[ku], footprints[ku], now, object);
-      const bool at_fault =
-          type == CollisionType::kActiveFront || type == CollisionType::kStoppedTrack ||
-          (type == CollisionType::kActiveLateral &&
-           (areas[ku].multiple_lanes || areas[ku].non_drivable));
+      const bool at_fault = type == CollisionType::kActiveFront ||
+                            type == CollisionType::kStoppedTrack ||
+                            (type == CollisionType::kActiveLateral &&
+                             (areas[ku].multiple_lanes || areas[ku].non_drivable));
       if (at_fault) {
         if (is_vru(track.type)) {
           ++at_fault_vru;
@@ -259,10 +259,9 @@ EpisodeScores score_episode(const Episode& episode, const EpisodeScoringInputs& 
     }
     was_speeding = over > 0.0;
   }
-  nu.no_ego_at_fault_collisions =
-      (at_fault_vru > 0 || at_fault_vehicle > 0 || at_fault_object > 1)
-          ? 0.0
-          : (at_fault_object == 1 ? 0.5 : 1.0);
+  nu.no_ego_at_fault_collisions = (at_fault_vru > 0 || at_fault_vehicle > 0 || at_fault_object > 1)
+                                      ? 0.0
+                                      : (at_fault_object == 1 ? 0.5 : 1.0);
   nu.drivable_area_compliance = dac_violated ? 0.0 : 1.0;
   nu.driving_direction_compliance = ddc.score;
   nu.time_to_collision_within_bound = ttc.score;
@@ -282,10 +281,9 @@ EpisodeScores score_episode(const Episode& episode, const EpisodeScoringInputs& 
   }
   const double floor = kNuplanProgressFloorM;
   nu.ego_progress_along_expert_route =
-      nu.ego_progress_m < -floor
-          ? 0.0
-          : std::min(1.0, std::max(nu.ego_progress_m, floor) /
-                              std::max(nu.expert_progress_m, floor));
+      nu.ego_progress_m < -floor ? 0.0
+                                 : std::min(1.0, std::max(nu.ego_progress_m, floor) /
+                                                     std::max(nu.expert_progress_m, floor));
   nu.ego_is_making_progress =
       nu.ego_progress_along_expert_route >= kNuplanMakingProgressRatio ? 1.0 : 0.0;
   nu.score = nuplan_score(nu);

@@ -71,8 +71,8 @@ scenarios::Scene scene_at_step(const scenarios::Scene& scene, const scenarios::E
         o.height = t.height;
         view.objects.push_back(std::move(o));
       }
-      view.objects[static_cast<std::size_t>(view_track[track])].samples[static_cast<std::size_t>(
-          i)] = sample;
+      view.objects[static_cast<std::size_t>(view_track[track])]
+          .samples[static_cast<std::size_t>(i)] = sample;
     };
     if (offset < 0) {
       for (std::size_t t = 0; t < log.objects.size(); ++t) {
@@ -82,8 +82,8 @@ scenarios::Scene scene_at_step(const scenarios::Scene& scene, const scenarios::E
       }
     } else {
       for (const AgentState& a : agents[static_cast<std::size_t>(offset)]) {
-        add(a.track, {true, a.center_global.x, a.center_global.y, a.center_global.heading,
-                      a.vx_mps, a.vy_mps});
+        add(a.track, {true, a.center_global.x, a.center_global.y, a.center_global.heading, a.vx_mps,
+                      a.vy_mps});
       }
     }
   }

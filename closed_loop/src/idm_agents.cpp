@@ -23,7 +23,7 @@ using sim::Point2;
 using sim::Pose2;
 
 constexpr double kStepS = 0.1;
-constexpr double kIdmExponent = 4.0;   // hard-coded in nuPlan's idm_policy.py
+constexpr double kIdmExponent = 4.0;     // hard-coded in nuPlan's idm_policy.py
 constexpr double kStopLineDepthM = 0.1;  // SUMO has no stop-line polygons: a thin strip
 
 // A geometry of the occupancy map: a union of convex quads with their joint bounds.
@@ -81,7 +81,8 @@ struct Path {
   void append(std::span<const Point2> more) {
     for (const Point2& p : more) {
       if (!points.empty() && p.x == points.back().x && p.y == points.back().y) continue;
-      const double ds = points.empty() ? 0.0 : std::hypot(p.x - points.back().x, p.y - points.back().y);
+      const double ds =
+          points.empty() ? 0.0 : std::hypot(p.x - points.back().x, p.y - points.back().y);
       s.push_back(s.empty() ? 0.0 : s.back() + ds);
       points.push_back(p);
     }
@@ -204,9 +205,8 @@ class IdmAgents final : public BackgroundAgents {
 
   void step(const sim::EgoState& ego) override {
     ego_shape_ = ego_shape(ego);
-    const sim::Point2 ego_center = sim::ego_footprint({ego.x, ego.y, ego.heading},
-                                                      sim::pacifica_parameters())
-                                       .center;
+    const sim::Point2 ego_center =
+        sim::ego_footprint({ego.x, ego.y, ego.heading}, sim::pacifica_parameters()).center;
     // Out of range: removed for good.
     std::erase_if(agents_, [&](const IdmAgent& a) {
       const Pose2 p = a.pose();
@@ -241,7 +241,8 @@ class IdmAgents final : public BackgroundAgents {
         };
         consider(ego_shape_, std::hypot(ego.vx, ego.vy), ego.heading);
         for (std::size_t b = 0; b < agents_.size(); ++b) {
-          if (b != a) consider(agents_[b].footprint, agents_[b].velocity_mps, agents_[b].pose().heading);
+          if (b != a)
+            consider(agents_[b].footprint, agents_[b].velocity_mps, agents_[b].pose().heading);
         }
         for (std::size_t o = 0; o < open_loop_.size(); ++o) {
           const AgentState& s = open_loop_states_[o];
@@ -269,18 +270,22 @@ class IdmAgents final : public BackgroundAgents {
 
   static Shape ego_shape(const sim::EgoState& ego) {
     Shape s;
-    s.quads.push_back(sim::ego_box({ego.x, ego.y, ego.heading}, sim::pacifica_parameters()).corners());
+    s.quads.push_back(
+        sim::ego_box({ego.x, ego.y, ego.heading}, sim::pacifica_parameters()).corners());
     close_bounds(s);
     return s;
   }
 
   // nuPlan's get_starting_segment and snapping: the lanes holding the centre (connectors when it
   // is in an intersection), the one whose baseline heading is closest, the box moved onto it.
-  std::optional<IdmAgent> build_agent(std::uint32_t index, const scenarios::EpisodeObjectTrack& track,
-                                      const scenarios::ObjectSample& s, const sim::EgoState& ego) const {
+  std::optional<IdmAgent> build_agent(std::uint32_t index,
+                                      const scenarios::EpisodeObjectTrack& track,
+                                      const scenarios::ObjectSample& s,
+                                      const sim::EgoState& ego) const {
     const std::vector<std::uint32_t> holding = map_.lanes_containing({s.x, s.y});
     std::vector<std::uint32_t> lanes, connectors;
-    for (const std::uint32_t l : holding) (map_.lanes()[l].is_connector ? connectors : lanes).push_back(l);
+    for (const std::uint32_t l : holding)
+      (map_.lanes()[l].is_connector ? connectors : lanes).push_back(l);
     const std::vector<std::uint32_t>& candidates = lanes.empty() ? connectors : lanes;
     if (candidates.empty()) return std::nullopt;
     std::uint32_t best = candidates.front();
@@ -361,9 +366,9 @@ class IdmAgents final : public BackgroundAgents {
                           v * (v - lead_velocity) /
                               (2.0 * std::sqrt(params_.accel_max_mps2 * params_.decel_max_mps2));
     const double s_alpha = std::max(gap, params_.min_gap_to_lead_agent_m);
-    double a = params_.accel_max_mps2 *
-               (1.0 - std::pow(v / agent.target_velocity_mps, kIdmExponent) -
-                (s_star / s_alpha) * (s_star / s_alpha));
+    double a =
+        params_.accel_max_mps2 * (1.0 - std::pow(v / agent.target_velocity_mps, kIdmExponent) -
+                                  (s_star / s_alpha) * (s_star / s_alpha));
     a = std::clamp(a, -params_.decel_max_mps2, params_.accel_max_mps2);
     agent.progress_m = std::min(agent.progress_m + v * kStepS, agent.path.length());
     agent.velocity_mps = std::max(v + a * kStepS, 0.0);
@@ -374,10 +379,10 @@ class IdmAgents final : public BackgroundAgents {
   // nuPlan's projected_footprint: the box and the path ahead of it for one headway.
   Shape projected_footprint(const IdmAgent& agent) const {
     Shape s = box_shape(agent.pose(), agent.length, agent.width);
-    agent.path.buffer(agent.progress_m - agent.length / 2.0,
-                      agent.progress_m + agent.length / 2.0 +
-                          agent.velocity_mps * params_.headway_time_s,
-                      agent.width / 2.0, s.quads);
+    agent.path.buffer(
+        agent.progress_m - agent.length / 2.0,
+        agent.progress_m + agent.length / 2.0 + agent.velocity_mps * params_.headway_time_s,
+        agent.width / 2.0, s.quads);
     close_bounds(s);
     return s;
   }
@@ -401,8 +406,8 @@ class IdmAgents final : public BackgroundAgents {
     current_.clear();
     for (const IdmAgent& a : agents_) {
       const Pose2 p = a.pose();
-      current_.push_back({a.track, p, a.velocity_mps * std::cos(p.heading),
-                          a.velocity_mps * std::sin(p.heading)});
+      current_.push_back(
+          {a.track, p, a.velocity_mps * std::cos(p.heading), a.velocity_mps * std::sin(p.heading)});
     }
     current_.insert(current_.end(), open_loop_states_.begin(), open_loop_states_.end());
   }
@@ -421,8 +426,7 @@ class IdmAgents final : public BackgroundAgents {
 }  // namespace
 
 std::unique_ptr<BackgroundAgents> make_idm_agents(const scenarios::EpisodeLog& log,
-                                                  const maps::Map& map,
-                                                  const sim::EgoState& ego_t0,
+                                                  const maps::Map& map, const sim::EgoState& ego_t0,
                                                   const IdmAgentParameters& params) {
   return std::make_unique<IdmAgents>(log, map, ego_t0, params);
 }

@@ -34,8 +34,8 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture f;
-    const auto store = scenarios::SceneStore::open(scenarios::s2sim_root() +
-                                                   "/scenarios/data/navmini.sqlite");
+    const auto store =
+        scenarios::SceneStore::open(scenarios::s2sim_root() + "/scenarios/data/navmini.sqlite");
     for (const auto& summary : store.list()) {
       if (f.scenes.size() == kScenes) break;
       scenarios::Scene scene = store.load(summary.token);
@@ -67,10 +67,10 @@ void BM_Episode(benchmark::State& state, AgentsMode mode) {
     const scenarios::EpisodeLog& log = f.logs[i % f.logs.size()];
     const maps::Map& map = f.maps.at(scene.map_name)->map;
     ++i;
-    auto agents = mode == AgentsMode::kLog
-                      ? make_log_agents(log)
-                      : make_idm_agents(log, map,
-                                        ego_state_of_sample(log.ego[scenarios::kCurrentSample]));
+    auto agents =
+        mode == AgentsMode::kLog
+            ? make_log_agents(log)
+            : make_idm_agents(log, map, ego_state_of_sample(log.ego[scenarios::kCurrentSample]));
     const Episode e = run_episode({&scene, &log, &map}, *policy, *agents, {});
     steps += e.num_steps();
     benchmark::DoNotOptimize(e.ego.back());
@@ -90,8 +90,7 @@ void BM_ScoreEpisode(benchmark::State& state) {
     const maps::Map& map = f.maps.at(f.scenes[s].map_name)->map;
     auto agents = make_log_agents(f.logs[s]);
     episodes.push_back(run_episode({&f.scenes[s], &f.logs[s], &map}, *policy, *agents, {}));
-    prepared.push_back(
-        scoring::prepare_scene(f.scenes[s], map, scoring::ScorerVersion::kNavsimV1));
+    prepared.push_back(scoring::prepare_scene(f.scenes[s], map, scoring::ScorerVersion::kNavsimV1));
   }
   std::size_t i = 0;
   std::int64_t steps = 0;

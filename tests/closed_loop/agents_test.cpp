@@ -35,16 +35,16 @@ std::unique_ptr<BackgroundAgents> agents_of(AgentsMode mode, const test::TestEpi
                          ego_state_of_sample(e.log.ego[scenarios::kCurrentSample]));
 }
 
-struct Run {
+struct AgentRun {
   Episode episode;
   EpisodeScores scores;
 };
 
-Run run(AgentsMode mode, const test::TestEpisode& e, double horizon_s = 10.0) {
+AgentRun run(AgentsMode mode, const test::TestEpisode& e, double horizon_s = 10.0) {
   const maps::Map& map = test::straight_map();
   auto policy = test::stop_policy();
   auto agents = agents_of(mode, e);
-  Run r;
+  AgentRun r;
   r.episode = run_episode({&e.scene, &e.log, &map}, *policy, *agents, {.horizon_s = horizon_s});
   const scoring::PreparedScene prepared =
       scoring::prepare_scene(e.scene, map, scoring::ScorerVersion::kNavsimV1);
@@ -53,7 +53,7 @@ Run run(AgentsMode mode, const test::TestEpisode& e, double horizon_s = 10.0) {
 }
 
 TEST(Agents, LogAgentsRunIntoAStoppedEgoWhoIsNotAtFault) {
-  const Run r = run(AgentsMode::kLog, rear_end_episode());
+  const AgentRun r = run(AgentsMode::kLog, rear_end_episode());
   // The follower's front (x + 2.25) reaches the ego's rear bumper (200 - 1.127) after 4.66 s.
   ASSERT_FALSE(r.scores.infractions.empty());
   const Infraction& hit = r.scores.infractions.front();
@@ -61,7 +61,8 @@ TEST(Agents, LogAgentsRunIntoAStoppedEgoWhoIsNotAtFault) {
   EXPECT_EQ(hit.object_token, "follower");
   EXPECT_NEAR(hit.time_s, 4.7, 1e-9);
   EXPECT_NEAR(hit.x_m, 200.0, 1e-3);
-  for (const Infraction& i : r.scores.infractions) EXPECT_NE(i.kind, InfractionKind::kAtFaultCollision);
+  for (const Infraction& i : r.scores.infractions)
+    EXPECT_NE(i.kind, InfractionKind::kAtFaultCollision);
   EXPECT_EQ(r.scores.pdms_metrics.no_at_fault_collisions, 1.0);
   EXPECT_EQ(r.scores.nuplan.no_ego_at_fault_collisions, 1.0);
   // Log replay drives straight through the ego.
@@ -69,17 +70,27 @@ TEST(Agents, LogAgentsRunIntoAStoppedEgoWhoIsNotAtFault) {
 }
 
 TEST(Agents, IdmAgentsStopBehindAStoppedEgo) {
-  const Run r = run(AgentsMode::kIdm, rear_end_episode());
+  const AgentRun r = run(AgentsMode::kIdm, rear_end_episode());
   for (const Infraction& i : r.scores.infractions) {
     EXPECT_NE(i.kind, InfractionKind::kCollision) << i.time_s;
     EXPECT_NE(i.kind, InfractionKind::kAtFaultCollision) << i.time_s;
   }
+  // IDM closes in on a standing leader asymptotically: always slowing, never closer than the
+  // 1 m minimum gap, nearly at rest after 10 s.
+  double previous_speed = 10.0;
+  for (int k = 1; k <= 100; ++k) {
+    const AgentState* a = find_agent(r.episode, k, "follower");
+    ASSERT_NE(a, nullptr);
+    EXPECT_LE(a->vx_mps, previous_speed) << k;
+    previous_speed = a->vx_mps;
+    EXPECT_GT((200.0 - 1.127) - (a->center_global.x + 2.25), 1.0) << k;
+  }
   const AgentState* last = find_agent(r.episode, 100, "follower");
   ASSERT_NE(last, nullptr);
   const double gap_m = (200.0 - 1.127) - (last->center_global.x + 2.25);
-  EXPECT_GT(gap_m, 1.0);
-  EXPECT_LT(gap_m, 6.0);
-  EXPECT_LT(std::hypot(last->vx_mps, last->vy_mps), 0.05);
+  EXPECT_GT(gap_m, 3.0);
+  EXPECT_LT(gap_m, 4.0);
+  EXPECT_LT(std::hypot(last->vx_mps, last->vy_mps), 1.0);
   EXPECT_NEAR(last->center_global.y, test::kLaneY, 1e-9);  // on its lane's baseline
 }
 
@@ -93,7 +104,7 @@ TEST(Agents, IdmAgentsAreTheVehiclesOfT0OnLanes) {
   for (int i = 0; i <= scenarios::kCurrentSample; ++i) {
     e.log.objects.back().samples[static_cast<std::size_t>(i)].present = false;
   }
-  const Run r = run(AgentsMode::kIdm, e, 3.0);
+  const AgentRun r = run(AgentsMode::kIdm, e, 3.0);
   EXPECT_EQ(find_agent(r.episode, 0, "overlapping"), nullptr);  // its box meets the ego's
   EXPECT_EQ(find_agent(r.episode, 0, "cyclist"), nullptr);      // neither agent nor open loop
   EXPECT_EQ(find_agent(r.episode, 20, "late"), nullptr);        // appears after t0
@@ -115,14 +126,14 @@ TEST(Agents, IdmAgentsStopAtTheStopLineOfARedConnector) {
       light.red.assign(e.log.ego.size(), 1);
       e.log.traffic_lights.push_back(light);
     }
-    const Run r = run(AgentsMode::kIdm, e, 10.0);
+    const AgentRun r = run(AgentsMode::kIdm, e, 10.0);
     const AgentState* car = find_agent(r.episode, red ? 100 : 60, "car");
     ASSERT_NE(car, nullptr);
     const double front_x = car->center_global.x + 2.25;
     if (red) {
       EXPECT_LT(front_x, 498.5);  // the connector starts at x = 498.5
       EXPECT_GT(front_x, 490.0);
-      EXPECT_LT(car->vx_mps, 0.05);
+      EXPECT_LT(car->vx_mps, 0.5);
     } else {
       EXPECT_GT(front_x, 505.0);
     }

@@ -111,7 +111,8 @@ TEST(EpisodeRunner, ObservationsSeeTheSimulatedEgoNotTheLog) {
   const test::TestEpisode e = straight_episode(100.0, 8.0, 15.0);
   const maps::Map& map = test::straight_map();
   struct SpeedProbe final : policy::Policy {
-    policy::PolicyInfo info_{.name = "probe", .source = "test"};
+    SpeedProbe() { info_.name = "probe"; }
+    policy::PolicyInfo info_;
     std::vector<double> speeds;
     const policy::PolicyInfo& info() const override { return info_; }
     policy::Plan plan(const policy::Observation& obs) override {

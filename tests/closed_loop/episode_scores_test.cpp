@@ -73,13 +73,15 @@ TEST(EpisodeScores, SpeedingIsIntegratedOverTheEpisode) {
 }
 
 TEST(EpisodeScores, StoppingWhileTheExpertDrivesOnIsNoProgress) {
-  const test::TestEpisode e = test::straight_episode(50.0, 8.0, 5.0);
-  const Scored s = drive(e, std::vector<sim::Pose2>(8, sim::Pose2{}), 5.0);
+  // The expert drives 80 m in 10 s; braking from 8 m/s the ego covers about 9 m.
+  const test::TestEpisode e = test::straight_episode(50.0, 8.0, 10.0);
+  const Scored s = drive(e, std::vector<sim::Pose2>(8, sim::Pose2{}), 10.0);
   const NuplanScore& nu = s.scores.nuplan;
-  EXPECT_NEAR(nu.expert_progress_m, 40.0, 1e-9);
+  EXPECT_NEAR(nu.expert_progress_m, 80.0, 1e-9);
+  EXPECT_NEAR(nu.ego_progress_m, s.episode.ego.back().x - 50.0, 1e-9);
   EXPECT_GT(nu.ego_progress_m, 2.0);
-  EXPECT_LT(nu.ego_progress_m, 8.0);
-  EXPECT_DOUBLE_EQ(nu.ego_progress_along_expert_route, nu.ego_progress_m / 40.0);
+  EXPECT_LT(nu.ego_progress_m, 16.0);
+  EXPECT_DOUBLE_EQ(nu.ego_progress_along_expert_route, nu.ego_progress_m / 80.0);
   EXPECT_EQ(nu.ego_is_making_progress, 0.0);
   EXPECT_EQ(nu.score, 0.0);
 }

@@ -41,8 +41,7 @@ struct IdmAgentParameters {
   double radius_m = 100.0;  // agents farther from the ego are removed for good
 };
 std::unique_ptr<BackgroundAgents> make_idm_agents(const scenarios::EpisodeLog& log,
-                                                  const maps::Map& map,
-                                                  const sim::EgoState& ego_t0,
+                                                  const maps::Map& map, const sim::EgoState& ego_t0,
                                                   const IdmAgentParameters& params = {});
 
 // "log" or "idm" (the names of --agents).

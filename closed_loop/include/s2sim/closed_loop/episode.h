@@ -68,9 +68,9 @@ struct Infraction {
 struct Episode {
   std::string scene_token;
   std::int64_t t0_us = 0;
-  EpisodeSettings settings;             // as run: horizon_s already cut to the log
-  std::vector<sim::EgoState> ego;       // simulated ego, rear axle, global; ego[0] = logged t0
-  std::vector<AgentTrack> agent_tracks; // every object of the log (agents refer to them by index)
+  EpisodeSettings settings;              // as run: horizon_s already cut to the log
+  std::vector<sim::EgoState> ego;        // simulated ego, rear axle, global; ego[0] = logged t0
+  std::vector<AgentTrack> agent_tracks;  // every object of the log (agents refer to them by index)
   std::vector<std::vector<AgentState>> agents;  // per step: the background objects present
   std::vector<PlanRecord> plans;
   std::vector<Infraction> infractions;  // filled by score_episode's caller (episode_scores.h)

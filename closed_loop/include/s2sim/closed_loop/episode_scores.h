@@ -16,10 +16,10 @@ namespace s2sim::closed_loop {
 // nuPlan's closed-loop score of one episode (closed_loop.md 1.2-1.3; docs/metrics.md,
 // "Closed loop"): four multipliers times the weighted average of four scores.
 struct NuplanScore {
-  double no_ego_at_fault_collisions = 1.0;    // multiplier {0, 0.5, 1}
-  double drivable_area_compliance = 1.0;      // multiplier {0, 1}
-  double driving_direction_compliance = 1.0;  // multiplier {0, 0.5, 1}
-  double ego_is_making_progress = 1.0;        // multiplier {0, 1}
+  double no_ego_at_fault_collisions = 1.0;       // multiplier {0, 0.5, 1}
+  double drivable_area_compliance = 1.0;         // multiplier {0, 1}
+  double driving_direction_compliance = 1.0;     // multiplier {0, 0.5, 1}
+  double ego_is_making_progress = 1.0;           // multiplier {0, 1}
   double ego_progress_along_expert_route = 1.0;  // weight 5, [0, 1]
   double time_to_collision_within_bound = 1.0;   // weight 5, {0, 1}
   double speed_limit_compliance = 1.0;           // weight 4, [0, 1]
