@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <s2sim/closed_loop/episode_runner.h>
+#include <s2sim/policy/builtin_policies.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/scoring/scene_scorer.h>
 #include <s2sim/sim/input_error.h>
@@ -125,6 +126,49 @@ TEST(EpisodeRunner, ObservationsSeeTheSimulatedEgoNotTheLog) {
   ASSERT_EQ(probe.speeds.size(), 2u);
   EXPECT_FLOAT_EQ(probe.speeds[0], 8.0f);
   EXPECT_LT(probe.speeds[1], 7.0);
+}
+
+}  // namespace
+}  // namespace s2sim::closed_loop
+
+namespace s2sim::closed_loop {
+namespace {
+
+std::unique_ptr<policy::Policy> builtin(const std::string& name) {
+  policy::PolicyConfig config = policy::PolicyConfig::parse({}, name);
+  return policy::make_builtin_policy(name, config);
+}
+
+TEST(EpisodeRunner, HumanTracksTheLogFromTheSimulatedState) {
+  const test::TestEpisode e = straight_episode(100.0, 8.0, 15.0);
+  const maps::Map& map = test::straight_map();
+  auto human = builtin("human");
+  auto agents = make_log_agents(e.log);
+  const Episode episode = run_episode({&e.scene, &e.log, &map}, *human, *agents, {});
+  ASSERT_EQ(episode.num_steps(), 150);
+  // At 10 s the log is at x = 180, driving 8 m/s. (In the last 4 s the plans run into the log's
+  // end, where the logged future is held: the human then brakes towards the last logged pose.)
+  const sim::EgoState& at_10s = episode.ego[100];
+  EXPECT_NEAR(at_10s.x, 180.0, 0.1);
+  EXPECT_NEAR(at_10s.vx, 8.0, 0.05);
+  EXPECT_NEAR(at_10s.y, test::kLaneY, 1e-6);
+  EXPECT_LT(episode.ego.back().x, 220.0);
+}
+
+TEST(EpisodeRunner, PdmClosedPlansFromEveryCurrentState) {
+  // A car stands in the lane 60 m ahead: PDM-Closed, replanned every 0.5 s from the simulated
+  // state, stops behind it.
+  test::TestEpisode e = straight_episode(100.0, 8.0, 10.0);
+  test::add_log_object(e, "parked", scenarios::ObjectType::kVehicle, 165.0, test::kLaneY, 0.0);
+  const maps::Map& map = test::straight_map();
+  auto pdm = builtin("pdm_closed");
+  auto agents = make_log_agents(e.log);
+  const Episode episode = run_episode({&e.scene, &e.log, &map}, *pdm, *agents, {});
+  ASSERT_EQ(episode.plans.size(), 20u);
+  const double front_x = episode.ego.back().x + 4.049;
+  EXPECT_LT(front_x, 165.0 - 2.25);
+  EXPECT_GT(front_x, 140.0);
+  EXPECT_LT(episode.ego.back().vx, 0.5);
 }
 
 }  // namespace
