@@ -3,6 +3,8 @@
 // 5 s logs). Observation building is part of the loop and counted; the policy's own time is
 // negligible. Scoring the episode is measured separately.
 //   build/tests/bench/bench_closed_loop [--benchmark_filter=Idm]
+// The store is <root>/scenarios/data/navmini.sqlite (root: $S2SIM_ROOT or the source tree; a
+// worktree without the generated store can point S2SIM_ROOT at a checkout that has it).
 #include <cstdio>
 #include <map>
 #include <memory>
