@@ -9,6 +9,7 @@
 
 #include <s2sim/maps/centreline.h>
 #include <s2sim/maps/map.h>
+#include <s2sim/policy/builtin_policies.h>
 #include <s2sim/scoring/centerline.h>
 #include <s2sim/scoring/collisions.h>
 #include <s2sim/scoring/comfort.h>
@@ -159,6 +160,16 @@ scoring::SubScores closed_loop_pdms(const scoring::ProposalMetrics& agent,
   }
   const std::array<scoring::ProposalMetrics, 2> pair = {*reference, agent};
   return scoring::sub_scores(v1, agent, scoring::normalised_progress(v1, pair)[1]);
+}
+
+scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, AgentsMode mode,
+                                              const EpisodeSettings& settings,
+                                              const EpisodeScoringInputs& inputs) {
+  policy::PolicyConfig config = policy::PolicyConfig::parse({}, "pdm_closed");
+  const auto pdm_closed = policy::make_builtin_policy("pdm_closed", config);
+  const auto agents = make_background_agents(mode, *world.log, *world.map);
+  const Episode episode = run_episode(world, *pdm_closed, *agents, settings);
+  return score_episode(episode, inputs).pdms_metrics;
 }
 
 EpisodeScores score_episode(const Episode& episode, const EpisodeScoringInputs& inputs) {

@@ -1,7 +1,11 @@
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include <s2sim/sim/input_error.h>
+
 #include "s2sim/closed_loop/background_agents.h"
+#include "s2sim/closed_loop/episode_view.h"
 
 namespace s2sim::closed_loop {
 namespace {
@@ -41,6 +45,19 @@ std::unique_ptr<BackgroundAgents> make_log_agents(const scenarios::EpisodeLog& l
 
 std::string_view agents_mode_name(AgentsMode mode) {
   return mode == AgentsMode::kLog ? "log" : "idm";
+}
+
+AgentsMode parse_agents_mode(std::string_view name) {
+  if (name == "log") return AgentsMode::kLog;
+  if (name == "idm") return AgentsMode::kIdm;
+  throw InputError("--agents: '" + std::string(name) + "' is not one of log, idm");
+}
+
+std::unique_ptr<BackgroundAgents> make_background_agents(AgentsMode mode,
+                                                         const scenarios::EpisodeLog& log,
+                                                         const maps::Map& map) {
+  if (mode == AgentsMode::kLog) return make_log_agents(log);
+  return make_idm_agents(log, map, ego_state_of_sample(log.ego.at(scenarios::kCurrentSample)));
 }
 
 }  // namespace s2sim::closed_loop

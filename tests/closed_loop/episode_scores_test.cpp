@@ -4,7 +4,9 @@
 
 #include <s2sim/closed_loop/episode_runner.h>
 #include <s2sim/closed_loop/episode_scores.h>
+#include <s2sim/policy/builtin_policies.h>
 #include <s2sim/scoring/scene_preparation.h>
+#include <s2sim/sim/input_error.h>
 
 #include "episode_scenes.h"
 
@@ -84,6 +86,46 @@ TEST(EpisodeScores, StoppingWhileTheExpertDrivesOnIsNoProgress) {
   EXPECT_DOUBLE_EQ(nu.ego_progress_along_expert_route, nu.ego_progress_m / 80.0);
   EXPECT_EQ(nu.ego_is_making_progress, 0.0);
   EXPECT_EQ(nu.score, 0.0);
+}
+
+}  // namespace
+}  // namespace s2sim::closed_loop
+
+namespace s2sim::closed_loop {
+namespace {
+
+TEST(EpisodeScores, EpIsProgressRelativeToThePdmClosedEpisode) {
+  // Free road, 20 m/s limit: PDM-Closed accelerates from 8 m/s, constant velocity stays at 8.
+  const test::TestEpisode e = test::straight_episode(50.0, 8.0, 10.0);
+  const maps::Map& map = test::straight_map();
+  const scoring::PreparedScene prepared =
+      scoring::prepare_scene(e.scene, map, scoring::ScorerVersion::kNavsimV1);
+  const EpisodeWorld world{&e.scene, &e.log, &map};
+  const EpisodeScoringInputs inputs{&map, &e.log, &prepared};
+  const scoring::ProposalMetrics reference =
+      pdm_closed_reference(world, AgentsMode::kLog, {.horizon_s = 10.0}, inputs);
+  policy::PolicyConfig config = policy::PolicyConfig::parse({}, "constant_velocity");
+  auto cv = policy::make_builtin_policy("constant_velocity", config);
+  auto agents = make_background_agents(AgentsMode::kLog, e.log, map);
+  const Episode episode = run_episode(world, *cv, *agents, {.horizon_s = 10.0});
+  const EpisodeScores scores = score_episode(episode, inputs);
+  EXPECT_NEAR(scores.pdms_metrics.progress_raw_m, 80.0, 0.5);
+  EXPECT_GT(reference.progress_raw_m, 100.0);
+  const scoring::SubScores pdms = closed_loop_pdms(scores.pdms_metrics, &reference);
+  EXPECT_DOUBLE_EQ(pdms.ego_progress,
+                   scores.pdms_metrics.progress_raw_m / reference.progress_raw_m);
+  EXPECT_DOUBLE_EQ(pdms.score, (5.0 * pdms.ego_progress + 5.0 + 2.0) / 12.0);
+}
+
+TEST(EpisodeScores, AgentsModeNames) {
+  EXPECT_EQ(parse_agents_mode("idm"), AgentsMode::kIdm);
+  EXPECT_EQ(agents_mode_name(parse_agents_mode("log")), "log");
+  try {
+    parse_agents_mode("sumo");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--agents: 'sumo' is not one of log, idm");
+  }
 }
 
 }  // namespace

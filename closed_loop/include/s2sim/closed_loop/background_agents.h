@@ -47,5 +47,12 @@ std::unique_ptr<BackgroundAgents> make_idm_agents(const scenarios::EpisodeLog& l
 // "log" or "idm" (the names of --agents).
 enum class AgentsMode { kLog = 0, kIdm };
 std::string_view agents_mode_name(AgentsMode mode);
+// Throws s2sim::InputError naming the value and the choices.
+AgentsMode parse_agents_mode(std::string_view name);
+
+// The agents of `mode` for an episode on `log` whose ego starts at the log's t0 state.
+std::unique_ptr<BackgroundAgents> make_background_agents(AgentsMode mode,
+                                                         const scenarios::EpisodeLog& log,
+                                                         const maps::Map& map);
 
 }  // namespace s2sim::closed_loop

@@ -2,7 +2,9 @@
 
 #include <vector>
 
+#include <s2sim/closed_loop/background_agents.h>
 #include <s2sim/closed_loop/episode.h>
+#include <s2sim/closed_loop/episode_runner.h>
 #include <s2sim/scenarios/episode_log.h>
 #include <s2sim/scoring/aggregation.h>
 #include <s2sim/scoring/scene_preparation.h>
@@ -53,6 +55,12 @@ EpisodeScores score_episode(const Episode& episode, const EpisodeScoringInputs& 
 // without one (nullptr) EP is normalised over the agent alone.
 scoring::SubScores closed_loop_pdms(const scoring::ProposalMetrics& agent,
                                     const scoring::ProposalMetrics* reference);
+
+// The reference of closed-loop PDMS's EP: PDM-Closed (the built-in `pdm_closed`) run as the
+// policy of the same episode, with agents of `mode`, scored; its metrics before normalisation.
+scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, AgentsMode mode,
+                                              const EpisodeSettings& settings,
+                                              const EpisodeScoringInputs& inputs);
 
 // nuPlan's aggregation: product of the multipliers times (5 EP + 5 TTC + 4 SLC + 2 C) / 16.
 double nuplan_score(const NuplanScore& s);
