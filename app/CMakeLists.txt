@@ -3,6 +3,7 @@ add_executable(s2sim
   main.cpp
   compare_command.cpp
   merge_command.cpp
+  dataset_command.cpp
   replay_command.cpp
   report_command.cpp
   eval_command.cpp

@@ -21,6 +21,8 @@ void add_report_command(CLI::App& app);
 void add_policy_host_command(CLI::App& app);
 // `merge`: the parts of a sharded run into one run folder.
 void add_merge_command(CLI::App& app);
+// `dataset export`: training samples of a split.
+void add_dataset_command(CLI::App& app);
 // `scenes export-case`, registered on the `scenes` subcommand.
 void add_export_case_command(CLI::App& scenes);
 

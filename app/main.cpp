@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   s2sim::app::add_report_command(app);
   s2sim::app::add_policy_host_command(app);
   s2sim::app::add_merge_command(app);
+  s2sim::app::add_dataset_command(app);
 
   if (refuse_unknown_subcommand(app, argc, argv)) return 2;
   try {

@@ -16,6 +16,8 @@ key                 shape per sample      dtype    content
 ``bev_semantic``    (128, 256)            uint8    features transfuser, s2vla: 7-class BEV target
 ``agent_states``    (30, 5)               float32  features transfuser, s2vla: x, y, heading, l, w
 ``agent_labels``    (30,)                 uint8    1 for a valid box
+``cam_f0_tiles``    (9, 3, S, S)          uint8    features s2vla: CAM_F0's InternVL patches before
+                                                   normalisation, S = 448 / vit_pool (112: tiny)
 =================== ===================== ======== ==================================================
 
 Feature sets add keys (the S2-VLA section of docs/models.md lists its own); a reader takes what
@@ -54,7 +56,20 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
         "agent_states",
         "agent_labels",
     ),
+    "s2vla": (
+        "token",
+        "ego_status",
+        "ego_history",
+        "trajectory",
+        "cam_f0_tiles",
+        "bev_semantic",
+        "agent_states",
+        "agent_labels",
+    ),
 }
+#: S2-VLA's 9 patches (8 tiles of a 1920x1080 CAM_F0 and the thumbnail); the side is 448 / vit_pool.
+S2VLA_PATCHES = 9
+S2VLA_FULL_TILE = 448
 #: Shapes per sample of the documented keys (num_poses = 8); the writer checks them.
 KEY_SPECS: dict[str, tuple[str, tuple[int, ...]]] = {
     "ego_status": ("float32", (8,)),
@@ -105,6 +120,12 @@ class SampleWriter:
             spec = KEY_SPECS.get(key)
             if key == "trajectory":
                 spec = ("float32", (self.num_poses, 3))
+            if key == "cam_f0_tiles":
+                side = array.shape[-1] if array.ndim == 4 else 0
+                if side < 1 or S2VLA_FULL_TILE % side:
+                    raise ValueError(f"sample {sample.get('token', '?')}: cam_f0_tiles has shape {array.shape}, "
+                                     f"expected (9, 3, S, S) with S dividing 448")
+                spec = ("uint8", (S2VLA_PATCHES, 3, side, side))
             if spec is not None:
                 if array.shape != spec[1]:
                     raise ValueError(f"sample {sample.get('token', '?')}: {key} has shape {array.shape}, expected {spec[1]}")
@@ -249,7 +270,8 @@ def collate(items: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
-def synthetic_sample(rng: np.random.Generator, features: str, index: int, num_poses: int = 8, interval_s: float = 0.5) -> dict[str, np.ndarray]:
+def synthetic_sample(rng: np.random.Generator, features: str, index: int, num_poses: int = 8, interval_s: float = 0.5,
+                     tile_px: int = 112) -> dict[str, np.ndarray]:
     """A plausible random sample: the future is a constant-turn-rate drive of the ego's speed.
 
     For tests and demos of the training path only; it is not driving data.
@@ -271,7 +293,7 @@ def synthetic_sample(rng: np.random.Generator, features: str, index: int, num_po
         ).astype(np.float32),
         "trajectory": np.stack([x, y, heading], axis=1).astype(np.float32),
     }
-    if features == "transfuser":
+    if features in ("transfuser", "s2vla"):
         count = int(rng.integers(0, 8))
         states = np.zeros((30, 5), dtype=np.float32)
         states[:count] = np.column_stack(
@@ -281,13 +303,14 @@ def synthetic_sample(rng: np.random.Generator, features: str, index: int, num_po
         bev = np.zeros((128, 256), dtype=np.uint8)
         bev[:, 112:144] = 1
         bev[:, 127:129] = 3
-        sample.update(
-            transfuser_camera=rng.integers(0, 256, size=(256, 1024, 3), dtype=np.uint8),
-            lidar_histogram=(rng.integers(0, 6, size=(256, 256)) * (rng.random((256, 256)) < 0.05) / 5.0).astype(np.float32),
-            bev_semantic=bev,
-            agent_states=states,
-            agent_labels=(np.arange(30) < count).astype(np.uint8),
-        )
+        sample.update(bev_semantic=bev, agent_states=states, agent_labels=(np.arange(30) < count).astype(np.uint8))
+        if features == "transfuser":
+            sample.update(
+                transfuser_camera=rng.integers(0, 256, size=(256, 1024, 3), dtype=np.uint8),
+                lidar_histogram=(rng.integers(0, 6, size=(256, 256)) * (rng.random((256, 256)) < 0.05) / 5.0).astype(np.float32),
+            )
+        else:
+            sample["cam_f0_tiles"] = rng.integers(0, 256, size=(S2VLA_PATCHES, 3, tile_px, tile_px), dtype=np.uint8)
     return sample
 
 
