@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -94,13 +95,20 @@ void run_export(const DatasetArgs& a) {
   const sensors::DatasetSource source{a.split, store.metadata().split_hash, settings.rig.name};
   const int jobs =
       a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  policy::ProgressMeter meter(
-      "export " + std::string(sensors::feature_set_name(spec.features)), tokens.size(),
-      a.quiet ? policy::ProgressMeter::Style::kNone : policy::ProgressMeter::automatic());
-  const sensors::DatasetExportReport r = sensors::export_dataset(
-      store, tokens, map_of, settings, spec, source, a.out, jobs,
-      [&meter](std::size_t n) { meter.advance(n); });
-  meter.finish();
+  // Made at the first sample, so that a refused --out prints only its error.
+  std::unique_ptr<policy::ProgressMeter> meter;
+  std::once_flag meter_made;
+  const auto progress = [&](std::size_t n) {
+    std::call_once(meter_made, [&] {
+      meter = std::make_unique<policy::ProgressMeter>(
+          "export " + std::string(sensors::feature_set_name(spec.features)), tokens.size(),
+          a.quiet ? policy::ProgressMeter::Style::kNone : policy::ProgressMeter::automatic());
+    });
+    meter->advance(n);
+  };
+  const sensors::DatasetExportReport r =
+      sensors::export_dataset(store, tokens, map_of, settings, spec, source, a.out, jobs, progress);
+  if (meter) meter->finish();
   if (!a.quiet) {
     std::printf("%zu samples in %s: %zu shards written, %zu kept from an earlier export\n",
                 r.samples, a.out.c_str(), r.shards_written, r.shards_kept);
@@ -115,8 +123,7 @@ void add_dataset_command(CLI::App& app) {
   dataset->require_subcommand(1);
   CLI::App* cmd = dataset->add_subcommand(
       "export", "Write a split's scenes as training samples (docs/models.md, Sample format)");
-  cmd->add_option("--split", a->split, "Split name, .yaml definition or .sqlite store")
-      ->required();
+  cmd->add_option("--split", a->split, "Split name, .yaml definition or .sqlite store")->required();
   cmd->add_option("--data", a->data_dir, "Directory of the scene stores (default: scenarios/data)");
   cmd->add_option("--features", a->features, "ego_mlp, transfuser or s2vla");
   cmd->add_option("--config", a->config,

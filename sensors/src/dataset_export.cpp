@@ -39,7 +39,7 @@ ordered_json spec_json(const DatasetExportSpec& spec, const DatasetSource& sourc
   j["camera_width_px"] = spec.resolution.camera_width_px;
   j["camera_height_px"] = spec.resolution.camera_height_px;
   j["tile_px"] = spec.resolution.tile_px;
-  j["s2sim_version"] = sim::kVersion;
+  j["s2sim_version"] = s2sim::kVersion;
   return j;
 }
 
@@ -58,8 +58,7 @@ void prepare_folder(const fs::path& out, const ordered_json& spec) {
       if (!earlier.contains(key) || earlier[key].dump() != value.dump()) {
         throw InputError("--out " + out.string() + ": holds an export with " + key + " " +
                          (earlier.contains(key) ? earlier[key].dump() : "unset") + ", not " +
-                         value.dump() +
-                         "; export into another folder or delete this one");
+                         value.dump() + "; export into another folder or delete this one");
       }
     }
     return;
@@ -117,8 +116,11 @@ DatasetExportReport export_dataset(const scenarios::SceneStore& store,
       tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
         const scenarios::Scene scene = store.load(tokens[begin + i]);
         try {
-          samples[i] = training_sample(map_of(scene.map_name), scene, spec.features,
-                                       spec.resolution, settings);
+          // Ego-MLP samples need no map: a split whose maps are elsewhere still exports.
+          samples[i] = spec.features == FeatureSet::kEgoMlp
+                           ? ego_sample(scene)
+                           : training_sample(map_of(scene.map_name), scene, spec.features,
+                                             spec.resolution, settings);
         } catch (const std::invalid_argument& e) {
           throw InputError(store.path() + ": " + e.what());
         }

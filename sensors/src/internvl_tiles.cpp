@@ -65,7 +65,8 @@ std::vector<std::uint8_t> resize_chw(const CameraImage& image, int out_w, int ou
   for (int y = 0; y < in_h; ++y) {
     const std::uint8_t* row = &image.rgb[static_cast<std::size_t>(y) * in_w * 3];
     for (int x = 0; x < out_w; ++x) {
-      const int lo = tx.first[static_cast<std::size_t>(x)], n = tx.count[static_cast<std::size_t>(x)];
+      const int lo = tx.first[static_cast<std::size_t>(x)],
+                n = tx.count[static_cast<std::size_t>(x)];
       const float* w = &tx.weights[static_cast<std::size_t>(x) * tx.max_count];
       float acc[3] = {0.0f, 0.0f, 0.0f};
       for (int j = 0; j < n; ++j) {
@@ -81,11 +82,13 @@ std::vector<std::uint8_t> resize_chw(const CameraImage& image, int out_w, int ou
   for (int c = 0; c < 3; ++c) {
     const float* plane = &wide[static_cast<std::size_t>(c) * in_h * out_w];
     for (int y = 0; y < out_h; ++y) {
-      const int lo = ty.first[static_cast<std::size_t>(y)], n = ty.count[static_cast<std::size_t>(y)];
+      const int lo = ty.first[static_cast<std::size_t>(y)],
+                n = ty.count[static_cast<std::size_t>(y)];
       const float* w = &ty.weights[static_cast<std::size_t>(y) * ty.max_count];
       for (int x = 0; x < out_w; ++x) {
         float acc = 0.0f;
-        for (int j = 0; j < n; ++j) acc += w[j] * plane[static_cast<std::size_t>(lo + j) * out_w + x];
+        for (int j = 0; j < n; ++j)
+          acc += w[j] * plane[static_cast<std::size_t>(lo + j) * out_w + x];
         out[(static_cast<std::size_t>(c) * out_h + y) * out_w + x] =
             static_cast<std::uint8_t>(std::clamp(std::nearbyint(acc), 0.0f, 255.0f));
       }
@@ -105,11 +108,12 @@ void append_tile(std::vector<std::uint8_t>& out, const std::vector<std::uint8_t>
         int sum = 0;
         for (int dy = 0; dy < pool; ++dy) {
           const std::size_t row =
-              (static_cast<std::size_t>(c) * height + y0 + y * pool + dy) * stride_w + x0 + x * pool;
+              (static_cast<std::size_t>(c) * height + y0 + y * pool + dy) * stride_w + x0 +
+              x * pool;
           for (int dx = 0; dx < pool; ++dx) sum += chw[row + dx];
         }
-        out.push_back(static_cast<std::uint8_t>(
-            std::nearbyint(static_cast<float>(sum) * inv_area)));
+        out.push_back(
+            static_cast<std::uint8_t>(std::nearbyint(static_cast<float>(sum) * inv_area)));
       }
     }
   }

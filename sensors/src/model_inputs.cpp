@@ -33,8 +33,9 @@ ModelInputs model_inputs_of_config(const std::filesystem::path& training_config)
   const nlohmann::json doc = json_input::parse_file(file);
   if (!doc.is_object() || !doc.contains("model") || !doc["model"].is_object() ||
       !doc["model"].contains("name") || !doc["model"]["name"].is_string()) {
-    throw InputError(file + ": model.name: missing (a training config of "
-                            "python/s2sim/train/configs)");
+    throw InputError(file +
+                     ": model.name: missing (a training config of "
+                     "python/s2sim/train/configs)");
   }
   const nlohmann::json& model = doc["model"];
   const std::string name = model["name"].get<std::string>();

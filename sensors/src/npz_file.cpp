@@ -106,7 +106,8 @@ std::string npy_header(const std::string& descr, std::span<const std::size_t> sh
   for (const std::size_t d : shape) dims += std::to_string(d) + ", ";
   if (shape.size() > 1) dims.resize(dims.size() - 2);  // "(3,)" keeps its comma, "(3, 4)" not
   if (shape.size() == 1) dims.resize(dims.size() - 1);
-  std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
+  std::string dict =
+      "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
   // magic (6) + version (2) + length (2) + dict + padding + '\n' is a multiple of 64.
   const std::size_t unpadded = 10 + dict.size() + 1;
   dict.append((64 - unpadded % 64) % 64, ' ');
@@ -125,7 +126,8 @@ void write_npz(const std::filesystem::path& path, std::span<const NpyArray> arra
     Member m;
     m.name = a.name + ".npy";
     uLong crc = crc32(0L, Z_NULL, 0);
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(header.data()), static_cast<uInt>(header.size()));
+    crc =
+        crc32(crc, reinterpret_cast<const Bytef*>(header.data()), static_cast<uInt>(header.size()));
     // crc32 takes uInt lengths: feed large bodies in pieces.
     for (std::size_t at = 0; at < body.size(); at += 1u << 30) {
       const std::size_t n = std::min<std::size_t>(body.size() - at, 1u << 30);

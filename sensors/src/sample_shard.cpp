@@ -65,36 +65,40 @@ std::vector<NpyArray> shard_arrays(std::span<const TrainingSample> samples, Feat
   const bool s2vla = features == FeatureSet::kS2vla;
   const bool targets = transfuser || s2vla;
   const auto tile = static_cast<std::size_t>(r.tile_px);
-  const std::size_t bev_rows = kBevTargetRows, bev_cols = kBevTargetCols,
-                    agents = kMaxAgentTargets, lidar = kLidarHistogramSize;
+  const std::size_t bev_rows = kBevTargetRows, bev_cols = kBevTargetCols, agents = kMaxAgentTargets,
+                    lidar = kLidarHistogramSize;
   std::vector<NpyArray> out;
   // Sorted key order, as s2sim.train.samples.SampleWriter writes them.
   if (targets) {
-    out.push_back(stacked<std::uint8_t>("agent_labels", "|u1", {agents}, samples,
-                                        [](S s) -> const auto& { return s.agents.labels; }));
+    out.push_back(stacked<std::uint8_t>(
+        "agent_labels", "|u1", {agents}, samples,
+        [](S s) -> const auto& { return s.agents.labels; }));
     out.push_back(stacked<float>("agent_states", "<f4", {agents, 5}, samples, [](S s) {
       std::vector<float> flat;
       for (const auto& box : s.agents.states) flat.insert(flat.end(), box.begin(), box.end());
       return flat;
     }));
-    out.push_back(stacked<std::uint8_t>("bev_semantic", "|u1", {bev_rows, bev_cols}, samples,
-                                        [](S s) -> const auto& { return s.bev_semantic; }));
+    out.push_back(stacked<std::uint8_t>(
+        "bev_semantic", "|u1", {bev_rows, bev_cols}, samples,
+        [](S s) -> const auto& { return s.bev_semantic; }));
   }
   if (s2vla) {
-    out.push_back(stacked<std::uint8_t>("cam_f0_tiles", "|u1", {9, 3, tile, tile}, samples,
-                                        [](S s) -> const auto& { return s.cam_f0_tiles; }));
+    out.push_back(stacked<std::uint8_t>(
+        "cam_f0_tiles", "|u1", {9, 3, tile, tile}, samples,
+        [](S s) -> const auto& { return s.cam_f0_tiles; }));
   }
-  out.push_back(stacked<float>("ego_history", "<f4", {4, 7}, samples,
-                               [](S s) -> const auto& { return s.ego_history; }));
-  out.push_back(stacked<float>("ego_status", "<f4", {8}, samples,
-                               [](S s) -> const auto& { return s.ego_status; }));
+  out.push_back(stacked<float>(
+      "ego_history", "<f4", {4, 7}, samples, [](S s) -> const auto& { return s.ego_history; }));
+  out.push_back(stacked<float>(
+      "ego_status", "<f4", {8}, samples, [](S s) -> const auto& { return s.ego_status; }));
   if (transfuser) {
-    out.push_back(stacked<float>("lidar_histogram", "<f4", {lidar, lidar}, samples,
-                                 [](S s) -> const auto& { return s.lidar_histogram; }));
+    out.push_back(stacked<float>(
+        "lidar_histogram", "<f4", {lidar, lidar}, samples,
+        [](S s) -> const auto& { return s.lidar_histogram; }));
   }
   out.push_back(token_array(samples));
-  out.push_back(stacked<float>("trajectory", "<f4", {8, 3}, samples,
-                               [](S s) -> const auto& { return s.trajectory; }));
+  out.push_back(stacked<float>(
+      "trajectory", "<f4", {8, 3}, samples, [](S s) -> const auto& { return s.trajectory; }));
   if (transfuser) {
     out.push_back(stacked<std::uint8_t>(
         "transfuser_camera", "|u1",

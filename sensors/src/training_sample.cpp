@@ -45,20 +45,19 @@ std::optional<FeatureSet> parse_feature_set(std::string_view name) {
   return std::nullopt;
 }
 
-TrainingSample training_sample(const maps::Map& map, const scenarios::Scene& scene,
-                               FeatureSet features, const SampleResolution& resolution,
-                               const SensorSettings& settings) {
-  if (resolution.camera_width_px < 1 || resolution.camera_height_px < 1 ||
-      resolution.tile_px < 1 || kInternvlTilePx % resolution.tile_px != 0) {
-    throw std::invalid_argument("scene " + scene.token + ": unusable sample resolution");
-  }
+TrainingSample ego_sample(const scenarios::Scene& scene) {
   TrainingSample s;
   s.token = scene.token;
   const auto history = scenarios::ego_history_2hz(scene);
   for (std::size_t f = 0; f < history.size(); ++f) {
     const scenarios::EgoStatusFrame& h = history[f];
-    const double values[7] = {h.pose_in_t0_frame.x, h.pose_in_t0_frame.y,
-                              h.pose_in_t0_frame.heading, h.vx, h.vy, h.ax, h.ay};
+    const double values[7] = {h.pose_in_t0_frame.x,
+                              h.pose_in_t0_frame.y,
+                              h.pose_in_t0_frame.heading,
+                              h.vx,
+                              h.vy,
+                              h.ax,
+                              h.ay};
     for (std::size_t k = 0; k < 7; ++k) s.ego_history[f * 7 + k] = static_cast<float>(values[k]);
   }
   for (std::size_t k = 0; k < 4; ++k) s.ego_status[k] = s.ego_history[3 * 7 + 3 + k];
@@ -69,6 +68,17 @@ TrainingSample training_sample(const maps::Map& map, const scenarios::Scene& sce
     s.trajectory[i * 3 + 1] = static_cast<float>(future[i].y);
     s.trajectory[i * 3 + 2] = static_cast<float>(future[i].heading);
   }
+  return s;
+}
+
+TrainingSample training_sample(const maps::Map& map, const scenarios::Scene& scene,
+                               FeatureSet features, const SampleResolution& resolution,
+                               const SensorSettings& settings) {
+  if (resolution.camera_width_px < 1 || resolution.camera_height_px < 1 || resolution.tile_px < 1 ||
+      kInternvlTilePx % resolution.tile_px != 0) {
+    throw std::invalid_argument("scene " + scene.token + ": unusable sample resolution");
+  }
+  TrainingSample s = ego_sample(scene);
   if (features == FeatureSet::kEgoMlp) return s;
 
   SensorRequest request;
@@ -92,11 +102,10 @@ TrainingSample training_sample(const maps::Map& map, const scenarios::Scene& sce
   if (!f0) throw std::invalid_argument("scene " + scene.token + ": the rig has no cam_f0");
   const TileGrid grid = internvl_grid(f0->image.width, f0->image.height);
   if (grid.patches() != kS2vlaPatches) {
-    throw std::invalid_argument("scene " + scene.token + ": cam_f0 of " +
-                                std::to_string(f0->image.width) + "x" +
-                                std::to_string(f0->image.height) + " gives " +
-                                std::to_string(grid.patches()) +
-                                " InternVL patches; S2-VLA needs 9 (1920x1080 gives them)");
+    throw std::invalid_argument(
+        "scene " + scene.token + ": cam_f0 of " + std::to_string(f0->image.width) + "x" +
+        std::to_string(f0->image.height) + " gives " + std::to_string(grid.patches()) +
+        " InternVL patches; S2-VLA needs 9 (1920x1080 gives them)");
   }
   s.cam_f0_tiles = internvl_tiles(f0->image, resolution.tile_px);
   return s;

@@ -89,3 +89,12 @@ s2sim_test(test_app_cli_safety
   LIBS nlohmann_json::nlohmann_json
   LABELS e2e)
 add_dependencies(test_app_cli_safety s2sim)
+
+# `dataset export` on a generated 6-scene split, read back by the Python trainer's dataset.
+# Slow: each test generates the split (about 5 s under load) before its few-second export.
+s2sim_test(test_app_dataset
+  SOURCES
+    dataset_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS slow)
+add_dependencies(test_app_dataset s2sim)

@@ -6,5 +6,5 @@ foreach(source ${sensor_tests})
   string(REGEX REPLACE "_test$" "" stem ${stem})
   s2sim_test(test_sensors_${stem}
     SOURCES ${source} ${CMAKE_CURRENT_SOURCE_DIR}/../scenarios/lsan_suppressions.cpp
-    LIBS s2sim_sensors s2sim_scenarios s2sim_maps ${OpenCV_LIBS})
+    LIBS s2sim_sensors s2sim_scenarios s2sim_maps ${OpenCV_LIBS} ZLIB::ZLIB)
 endforeach()

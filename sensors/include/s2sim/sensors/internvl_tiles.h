@@ -29,7 +29,7 @@ TileGrid internvl_grid(int width_px, int height_px, int min_tiles = 1, int max_t
 // cut row-major, the 448 x 448 thumbnail last; then, for tile_px < 448, each tile averaged over
 // (448 / tile_px)^2 blocks and rounded again (tiling.tiles_uint8(image, pool=448 / tile_px)).
 // tile_px must divide 448. Values agree with the Python path to within one level.
-std::vector<std::uint8_t> internvl_tiles(const CameraImage& image, int tile_px,
-                                         int min_tiles = 1, int max_tiles = 12);
+std::vector<std::uint8_t> internvl_tiles(const CameraImage& image, int tile_px, int min_tiles = 1,
+                                         int max_tiles = 12);
 
 }  // namespace s2sim::sensors

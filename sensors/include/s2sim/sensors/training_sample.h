@@ -54,6 +54,10 @@ struct TrainingSample {
   std::vector<std::uint8_t> cam_f0_tiles;  // 9 x 3 x tile_px x tile_px
 };
 
+// The keys every feature set has (ego_mlp's whole sample): token, ego status and history as the
+// plugin ABI gives them (float32), the logged future.
+TrainingSample ego_sample(const scenarios::Scene& scene);
+
 // The sample of one stored scene: ego status and history as the plugin ABI gives them (float32),
 // the logged future, and what `features` needs rendered with `settings` at frame 3. Throws
 // std::invalid_argument naming the scene when CAM_F0 does not tile into 9 patches (S2-VLA's
