@@ -245,6 +245,15 @@ EpisodeLog EpisodeStore::load(std::string_view token) const {
   return e;
 }
 
+void EpisodeStore::check_split_hash(const std::string& split_hash,
+                                    const std::string& scene_store_path) const {
+  if (impl_->metadata.split_hash == split_hash) return;
+  throw InputError(impl_->path + ": episode logs of another version of the split (split hash " +
+                   impl_->metadata.split_hash.substr(0, 16) + "..., " + scene_store_path + " has " +
+                   split_hash.substr(0, 16) +
+                   "...): cut them again with `s2sim scenes episodes --force`");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Writing
 

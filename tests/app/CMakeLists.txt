@@ -98,3 +98,12 @@ s2sim_test(test_app_dataset
   LIBS nlohmann_json::nlohmann_json
   LABELS slow)
 add_dependencies(test_app_dataset s2sim)
+
+# `scenes episodes` on a one-log split (two SUMO runs of a 40 s log).
+s2sim_test(test_app_episodes
+  SOURCES
+    episodes_cli_test.cpp
+  LIBS s2sim_scenarios
+  LABELS e2e)
+target_compile_definitions(test_app_episodes PRIVATE S2SIM_BINARY="$<TARGET_FILE:s2sim>")
+add_dependencies(test_app_episodes s2sim)

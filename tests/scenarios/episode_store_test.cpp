@@ -87,6 +87,17 @@ TEST(EpisodeStore, WritesAndLoadsByToken) {
     EXPECT_STREQ(e.what(), (path + ": no episode log for scene 0000000000000000").c_str());
   }
   EXPECT_FALSE(fs::exists(path + ".tmp"));
+  store.check_split_hash(std::string(64, 'a'), "tiny.sqlite");
+  try {
+    store.check_split_hash(std::string(64, 'b'), "tiny.sqlite");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 (path + ": episode logs of another version of the split (split hash "
+                         "aaaaaaaaaaaaaaaa..., tiny.sqlite has bbbbbbbbbbbbbbbb...): cut them "
+                         "again with `s2sim scenes episodes --force`")
+                     .c_str());
+  }
 }
 
 TEST(EpisodeStore, MissingForeignAndCorruptFilesAreNamed) {

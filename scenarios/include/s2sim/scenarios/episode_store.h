@@ -48,6 +48,9 @@ class EpisodeStore {
   bool contains(std::string_view token) const;
   // Throws InputError naming the file and the token for an unknown token or a damaged row.
   EpisodeLog load(std::string_view token) const;
+  // Throws InputError naming both files unless the episodes were cut for the scene store with
+  // this split hash (a regenerated or edited split needs its episode logs cut again).
+  void check_split_hash(const std::string& split_hash, const std::string& scene_store_path) const;
 
  private:
   struct Impl;
