@@ -99,11 +99,11 @@ s2sim_test(test_app_dataset
   LABELS slow)
 add_dependencies(test_app_dataset s2sim)
 
-# `scenes episodes` on a one-log split (two SUMO runs of a 40 s log).
+# `scenes episodes` on a one-log split (two SUMO runs of a 40 s log; ~5 s under load).
 s2sim_test(test_app_episodes
   SOURCES
     episodes_cli_test.cpp
   LIBS s2sim_scenarios
-  LABELS e2e)
+  LABELS slow)
 target_compile_definitions(test_app_episodes PRIVATE S2SIM_BINARY="$<TARGET_FILE:s2sim>")
 add_dependencies(test_app_episodes s2sim)
