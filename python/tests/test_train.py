@@ -21,6 +21,7 @@ from s2sim.train.__main__ import main  # noqa: E402
 from s2sim.train.config import TrainConfigError, load_config, resolve  # noqa: E402
 from s2sim.train.png import encode_png  # noqa: E402
 from s2sim.train.samples import (  # noqa: E402
+    FEATURE_SETS,
     SampleDataset,
     SampleFormatError,
     SampleWriter,
@@ -165,6 +166,21 @@ def test_sample_format_round_trip_shard_aware_batches_and_errors(tmp_path: Path)
     index_path.write_text(json.dumps(broken))
     with pytest.raises(SampleFormatError, match=r"index\.json: num_samples 6 is not the sum of the shard counts"):
         read_index(tmp_path / "tf")
+
+
+def test_s2vla_feature_set_has_cam_f0_tiles_and_the_targets(tmp_path: Path) -> None:
+    index = write_synthetic_samples(tmp_path / "vla", "s2vla", 3, seed=0, shard_size=2)
+    assert index["features"] == "s2vla" and [s["count"] for s in index["shards"]] == [2, 1]
+    item = SampleDataset(tmp_path / "vla")[2]
+    assert sorted(item) == sorted(FEATURE_SETS["s2vla"])
+    assert item["cam_f0_tiles"].dtype == torch.uint8 and tuple(item["cam_f0_tiles"].shape) == (9, 3, 112, 112)
+    writer = SampleWriter(tmp_path / "bad_vla", "s2vla")
+    sample = synthetic_sample(np.random.default_rng(0), "s2vla", 0)
+    with pytest.raises(ValueError, match=r"cam_f0_tiles has shape \(9, 3, 100, 100\), expected \(9, 3, S, S\) with S dividing 448"):
+        writer.add({**sample, "cam_f0_tiles": np.zeros((9, 3, 100, 100), dtype=np.uint8)})
+    with pytest.raises(ValueError, match=r"cam_f0_tiles has shape \(5, 3, 112, 112\), expected \(9, 3, 112, 112\)"):
+        writer.add({**sample, "cam_f0_tiles": np.zeros((5, 3, 112, 112), dtype=np.uint8)})
+    writer.add({**sample, "cam_f0_tiles": np.zeros((9, 3, 448, 448), dtype=np.uint8)})
 
 
 def test_png_pixels_decode_back() -> None:
