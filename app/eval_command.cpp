@@ -257,8 +257,9 @@ void add_eval_command(CLI::App& app) {
                     (mpi_available() ? "" : " (not in this build: no MPI)"));
   cmd->callback([a] { run_eval(*a); });
 
-  auto r = std::make_shared<std::tuple<std::string, std::string, std::string, int, std::string>>(
-      "", "navsim-v1", "", 0, "auto");
+  auto r = std::make_shared<
+      std::tuple<std::string, std::string, std::string, int, std::string, std::string>>(
+      "", "navsim-v1", "", 0, "auto", "");
   auto* rescore =
       app.add_subcommand("rescore", "Score a finished run's trajectories with another scorer");
   rescore->add_option("run", std::get<0>(*r), "Run folder")->required();
@@ -269,13 +270,16 @@ void add_eval_command(CLI::App& app) {
   rescore->add_option("--jobs,-j", std::get<3>(*r), "Threads (default 0: one per core)")
       ->check(whole_in(0, kMaxJobs));
   rescore->add_option("--progress", std::get<4>(*r), "auto, bar, lines, none");
+  rescore->add_option("--reference-cache", std::get<5>(*r),
+                      "Keep PDM-Closed's references of the split in DIR and reuse them "
+                      "(same scores, less planning)");
   rescore->callback([r] {
-    const auto& [run, scorer, out, jobs, progress] = *r;
+    const auto& [run, scorer, out, jobs, progress, reference_cache] = *r;
     const scoring::ScoringMode mode = parse_mode(scorer, /*allow_scorer_only=*/true);
     const std::string out_dir = out.empty() ? run + "/rescore-" + scorer : out;
     check_rescore(run, out_dir);
     const policy::EvaluationResult result =
-        policy::rescore_run(run, mode, out_dir, jobs, parse_progress(progress));
+        policy::rescore_run(run, mode, out_dir, jobs, parse_progress(progress), reference_cache);
     std::cout << result.table << "written to: " << out_dir << "\n";
   });
 }

@@ -21,6 +21,7 @@ s2sim_library(scoring
     src/pdm_scorer.cpp
     src/polygon_area.cpp
     src/polygon_predicates.cpp
+    src/reference_cache.cpp
     src/progress.cpp
     src/relative_angle.cpp
     src/route_correction.cpp

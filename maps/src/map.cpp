@@ -5,9 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <s2sim/maps/centreline.h>
+
+#include "byte_io.h"
 
 namespace s2sim::maps {
 namespace {
@@ -100,6 +103,11 @@ struct Map::Index {
   static constexpr double kAllLayersCell = 2.0;
   explicit Index(const std::vector<MapPolygon>& p)
       : polygons(p, kAllLayersCell), drivable(polygons_of_layers(p, kDrivableLayers)) {}
+  Index(const std::vector<MapPolygon>& p, std::string_view all_state,
+        std::string_view drivable_state)
+      : polygons(PolygonIndex::from_built_state(p, all_state)),
+        drivable(PolygonIndex::from_built_state(polygons_of_layers(p, kDrivableLayers),
+                                                drivable_state)) {}
   static std::vector<MapPolygon> polygons_of_layers(const std::vector<MapPolygon>& all,
                                                     LayerMask layers) {
     std::vector<MapPolygon> out;
@@ -112,6 +120,26 @@ struct Map::Index {
 
 Map::Map(MapData data) : data_(std::move(data)) {
   index_ = std::make_unique<Index>(data_.polygons);
+  index_lookups();
+}
+
+Map::Map(MapData data, std::string_view built_indices) : data_(std::move(data)) {
+  detail::Reader r(built_indices);
+  const std::string all = r.str64();
+  const std::string drivable = r.str64();
+  if (!r.ok() || !r.at_end()) throw std::invalid_argument("Map: stored indices are truncated");
+  index_ = std::make_unique<Index>(data_.polygons, all, drivable);
+  index_lookups();
+}
+
+std::string Map::built_indices() const {
+  detail::Writer w;
+  w.str64(index_->polygons.built_state());
+  w.str64(index_->drivable.built_state());
+  return w.take();
+}
+
+void Map::index_lookups() {
   for (std::uint32_t i = 0; i < data_.lanes.size(); ++i) index_->lane_by_id[data_.lanes[i].id] = i;
   for (std::uint32_t i = 0; i < data_.roadblocks.size(); ++i) {
     index_->roadblock_by_id[data_.roadblocks[i].id] = i;

@@ -16,6 +16,7 @@
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
+#include "byte_io.h"
 #include "content_hash.h"
 
 #ifndef S2SIM_MAPS_SOURCE_DIR
@@ -26,8 +27,11 @@ namespace s2sim::maps {
 namespace {
 
 constexpr char kMagic[8] = {'S', '2', 'S', 'I', 'M', 'M', 'A', 'P'};
+constexpr char kIndexMagic[8] = {'S', '2', 'S', 'I', 'M', 'I', 'D', 'X'};
+constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 32;  // magic, version, size, digest
+constexpr std::size_t kIndexHeaderBytes = sizeof kIndexMagic + 8 + 32;
 // Bump when the file layout or the import's output changes: old files are then rebuilt.
-constexpr std::uint32_t kFormatVersion = 4;
+constexpr std::uint32_t kFormatVersion = 5;  // 5: the polygon indices' built state appended
 constexpr std::uint32_t kImportVersion = 2;  // 2: smoothed lanes, zero-length connectors dropped
 
 // The payload's checksum: its SHA-256 digest.
@@ -37,75 +41,8 @@ std::array<std::uint8_t, 32> checksum_of(std::string_view payload) {
   return h.finish();
 }
 
-class Writer {
- public:
-  template <typename T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void str(const std::string& s) {
-    pod(static_cast<std::uint32_t>(s.size()));
-    out_ += s;
-  }
-  void points(const std::vector<Point2>& v) {
-    pod(static_cast<std::uint32_t>(v.size()));
-    for (const Point2& p : v) pod(p.x), pod(p.y);
-  }
-  void indices(const std::vector<std::uint32_t>& v) {
-    pod(static_cast<std::uint32_t>(v.size()));
-    for (std::uint32_t i : v) pod(i);
-  }
-  std::string take() { return std::move(out_); }
-
- private:
-  std::string out_;
-};
-
-class Reader {
- public:
-  explicit Reader(std::string_view in) : in_(in) {}
-  bool ok() const { return ok_; }
-  bool at_end() const { return pos_ == in_.size(); }
-  template <typename T>
-  T pod() {
-    T v{};
-    if (!ok_ || in_.size() - pos_ < sizeof v) {
-      ok_ = false;
-      return v;
-    }
-    std::memcpy(&v, in_.data() + pos_, sizeof v);
-    pos_ += sizeof v;
-    return v;
-  }
-  std::uint32_t count(std::size_t min_item_bytes) {
-    const auto n = pod<std::uint32_t>();
-    if (static_cast<std::uint64_t>(n) * min_item_bytes > in_.size() - pos_) ok_ = false;
-    return ok_ ? n : 0;
-  }
-  std::string str() {
-    const std::uint32_t n = count(1);
-    if (!ok_) return {};
-    std::string s(in_.substr(pos_, n));
-    pos_ += n;
-    return s;
-  }
-  std::vector<Point2> points() {
-    std::vector<Point2> v(count(16));
-    for (Point2& p : v) p.x = pod<double>(), p.y = pod<double>();
-    return v;
-  }
-  std::vector<std::uint32_t> indices() {
-    std::vector<std::uint32_t> v(count(4));
-    for (std::uint32_t& i : v) i = pod<std::uint32_t>();
-    return v;
-  }
-
- private:
-  std::string_view in_;
-  std::size_t pos_ = 0;
-  bool ok_ = true;
-};
+using detail::Reader;
+using detail::Writer;
 
 void write_area(Writer& w, const AreaObject& a) {
   w.str(a.id);
@@ -162,8 +99,10 @@ std::string env_or_empty(const char* name) {
 std::string cache_key(const std::vector<std::string>& sources, const ImportOptions& options) {
   std::string key = detail::content_hash_of_files(sources, options.max_file_bytes);
   // The import's parameters are part of what was compiled.
+  // And the format: builds of different formats sharing a cache directory keep their own files
+  // instead of replacing each other's.
   key += std::to_string(options.gap_closing_m) + ":" + std::to_string(kImportVersion) + ":" +
-         std::to_string(options.smoothing_chord_error_m);
+         std::to_string(options.smoothing_chord_error_m) + ":" + std::to_string(kFormatVersion);
   return sim::sha256_hex(key);
 }
 
@@ -271,8 +210,47 @@ std::string serialize_map_data(const MapData& d) {
   return header.take() + payload;
 }
 
+std::string serialize_compiled_map(const Map& map) {
+  const std::string indices = map.built_indices();
+  Writer part;
+  for (char c : kIndexMagic) part.pod(c);
+  part.pod(static_cast<std::uint64_t>(indices.size()));
+  for (const std::uint8_t b : checksum_of(indices)) part.pod(b);
+  return serialize_map_data(map.data()) + part.take() + indices;
+}
+
+std::optional<Map> deserialize_compiled_map(std::string_view bytes) {
+  // The map data's own header says where it ends.
+  if (bytes.size() < kHeaderBytes) return std::nullopt;
+  Reader h(bytes.substr(sizeof kMagic + 4, 8));
+  const auto data_size = h.pod<std::uint64_t>();
+  if (data_size > bytes.size() - kHeaderBytes) return std::nullopt;
+  const std::size_t data_end = kHeaderBytes + static_cast<std::size_t>(data_size);
+  std::optional<MapData> data = deserialize_map_data(bytes.substr(0, data_end));
+  if (!data) return std::nullopt;
+  const std::string_view rest = bytes.substr(data_end);
+  if (rest.size() < kIndexHeaderBytes || std::memcmp(rest.data(), kIndexMagic, 8) != 0) {
+    return std::nullopt;
+  }
+  Reader r(rest.substr(sizeof kIndexMagic, kIndexHeaderBytes - sizeof kIndexMagic));
+  const auto size = r.pod<std::uint64_t>();
+  std::array<std::uint8_t, 32> checksum{};
+  for (std::uint8_t& b : checksum) b = r.pod<std::uint8_t>();
+  const std::string_view indices = rest.substr(kIndexHeaderBytes);
+  if (size != indices.size() || checksum_of(indices) != checksum) return std::nullopt;
+  try {
+    return Map(std::move(*data), indices);
+  } catch (const std::exception&) {
+    return std::nullopt;  // indices that do not fit the data: as stale as a bad checksum
+  }
+}
+
+std::string compiled_map_hash(const MapData& data) {
+  return sim::sha256_hex(serialize_map_data(data));
+}
+
 std::optional<MapData> deserialize_map_data(std::string_view bytes) {
-  constexpr std::size_t kHeader = sizeof kMagic + 4 + 8 + 32;
+  constexpr std::size_t kHeader = kHeaderBytes;
   if (bytes.size() < kHeader || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     return std::nullopt;
   }
@@ -434,13 +412,8 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
     if (in) {
       const std::string bytes((std::istreambuf_iterator<char>(in)),
                               std::istreambuf_iterator<char>());
-      if (auto data = deserialize_map_data(bytes)) {
-        try {
-          Map map(std::move(*data));
-          return {std::move(map), true, elapsed(), cache_file, ""};
-        } catch (const std::exception&) {
-          // Indices that cannot be built from it: as stale as a bad checksum.
-        }
+      if (auto map = deserialize_compiled_map(bytes)) {
+        return {std::move(*map), true, elapsed(), cache_file, ""};
       }
       // Stale, corrupt or out of bounds: rebuilt below, and the rewrite replaces it.
       cache_warning = cache_file +
@@ -451,12 +424,10 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
     }
   }
   MapData data = import_sumo_network(path, options.import);
-  std::string bytes;
-  if (options.use_cache) bytes = serialize_map_data(data);
   Map map(std::move(data));
   if (options.use_cache) {
     try {
-      sim::write_file_atomically(cache_file, bytes);
+      sim::write_file_atomically(cache_file, serialize_compiled_map(map));
     } catch (const std::exception&) {
       // An unwritable cache is not an error: the map was imported.
     }

@@ -12,6 +12,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
+#include "byte_io.h"
+
 namespace s2sim::maps {
 namespace {
 
@@ -555,6 +557,10 @@ struct PolygonIndex::Impl {
     for (std::size_t c = 1; c <= n_cells; ++c) start[c] += start[c - 1];
     items.resize(pairs.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) items[k] = pairs[k].second;
+    fill_blocks();
+  }
+
+  void fill_blocks() {
     bx = ((nx - 1) >> kBlockShift) + 1;
     const int by = ((ny - 1) >> kBlockShift) + 1;
     block_used.assign(static_cast<std::size_t>(bx) * by, 0);
@@ -567,6 +573,8 @@ struct PolygonIndex::Impl {
       }
     }
   }
+
+  void add_polygons(std::vector<MapPolygon> input);
 
   // The grid cell of `p`, or -1 when `p` cannot be strictly inside any polygon.
   std::ptrdiff_t query_cell(const Point2& p) const {
@@ -588,14 +596,14 @@ struct PolygonIndex::Impl {
   }
 };
 
-PolygonIndex::PolygonIndex(std::vector<MapPolygon> polygons, double cell_size_m)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.polygons = std::move(polygons);
-  m.boxes.resize(m.polygons.size());
-  m.layers.resize(m.polygons.size());
-  for (std::size_t i = 0; i < m.polygons.size(); ++i) {
-    const MapPolygon& poly = m.polygons[i];
+// Boxes, layers and ids of the polygons, checked; the part of a build that a stored state
+// does not hold.
+void PolygonIndex::Impl::add_polygons(std::vector<MapPolygon> input) {
+  polygons = std::move(input);
+  boxes.resize(polygons.size());
+  layers.resize(polygons.size());
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const MapPolygon& poly = polygons[i];
     if (poly.ring.size() < 3) {
       throw std::invalid_argument("polygon '" + poly.id + "' has " +
                                   std::to_string(poly.ring.size()) + " points, needs >= 3");
@@ -610,14 +618,25 @@ PolygonIndex::PolygonIndex(std::vector<MapPolygon> polygons, double cell_size_m)
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
         throw std::invalid_argument("polygon '" + poly.id + "' has a non-finite coordinate");
       }
-      m.boxes[i].add(p);
+      boxes[i].add(p);
     };
     for (const Point2& p : poly.ring) check(p);
     for (const auto& hole : poly.holes) {
       for (const Point2& p : hole) check(p);
     }
-    m.layers[i] = static_cast<std::uint8_t>(poly.layer);
-    m.by_id.emplace(poly.id, i);
+    layers[i] = static_cast<std::uint8_t>(poly.layer);
+    by_id.emplace(poly.id, i);
+  }
+}
+
+PolygonIndex::PolygonIndex() : impl_(std::make_unique<Impl>()) {}
+
+PolygonIndex::PolygonIndex(std::vector<MapPolygon> polygons, double cell_size_m)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.add_polygons(std::move(polygons));
+  for (std::size_t i = 0; i < m.polygons.size(); ++i) {
+    const MapPolygon& poly = m.polygons[i];
     const auto index = static_cast<std::uint32_t>(i);
     if (!triangulate(poly, index, m.triangles)) {
       m.triangles.push_back({poly.ring[0], poly.ring[0], poly.ring[0], index, 0,
@@ -626,6 +645,84 @@ PolygonIndex::PolygonIndex(std::vector<MapPolygon> polygons, double cell_size_m)
     }
   }
   m.build(cell_size_m);
+}
+
+std::string PolygonIndex::built_state() const {
+  const Impl& m = *impl_;
+  detail::Writer w;
+  w.pod(static_cast<std::uint64_t>(m.polygons.size()));
+  w.pod(static_cast<std::uint64_t>(m.triangles.size()));
+  for (const Triangle& t : m.triangles) {
+    // Field by field: the struct's padding must not reach the file.
+    for (const Point2* v : {&t.a, &t.b, &t.c}) w.pod(v->x), w.pod(v->y);
+    w.pod(t.polygon), w.pod(t.open_edges), w.pod(t.layer);
+    w.pod(static_cast<std::uint8_t>(t.ring_test));
+  }
+  w.pod(m.origin_x), w.pod(m.origin_y), w.pod(m.cell), w.pod(m.inv_cell);
+  w.pod(static_cast<std::int32_t>(m.nx)), w.pod(static_cast<std::int32_t>(m.ny));
+  w.pods(m.covered);
+  w.pods(m.start);
+  w.pods(m.items);
+  return w.take();
+}
+
+PolygonIndex PolygonIndex::from_built_state(std::vector<MapPolygon> polygons,
+                                            std::string_view state) {
+  PolygonIndex index;
+  Impl& m = *index.impl_;
+  m.add_polygons(std::move(polygons));
+  const auto bad = [](const char* what) {
+    throw std::invalid_argument(std::string("PolygonIndex: stored state ") + what);
+  };
+  detail::Reader r(state);
+  if (r.pod<std::uint64_t>() != m.polygons.size()) bad("is for another number of polygons");
+  const auto n_triangles = r.pod<std::uint64_t>();
+  // 55 bytes a triangle: no count larger than the input can hold is believed.
+  if (!r.ok() || n_triangles > state.size() / 55) bad("is truncated");
+  m.triangles.resize(static_cast<std::size_t>(n_triangles));
+  m.ring_tested = 0;
+  for (Triangle& t : m.triangles) {
+    for (Point2* v : {&t.a, &t.b, &t.c}) v->x = r.pod<double>(), v->y = r.pod<double>();
+    t.polygon = r.pod<std::uint32_t>();
+    t.open_edges = r.pod<std::uint8_t>();
+    t.layer = r.pod<std::uint8_t>();
+    t.ring_test = r.pod<std::uint8_t>() != 0;
+    if (t.polygon >= m.polygons.size() || t.layer != m.layers[t.polygon] || t.open_edges > 7) {
+      bad("has a triangle of no polygon");
+    }
+    m.ring_tested += t.ring_test ? 1 : 0;
+  }
+  m.origin_x = r.pod<double>(), m.origin_y = r.pod<double>();
+  m.cell = r.pod<double>(), m.inv_cell = r.pod<double>();
+  m.nx = r.pod<std::int32_t>(), m.ny = r.pod<std::int32_t>();
+  m.covered = r.pods<std::uint8_t>();
+  m.start = r.pods<std::uint32_t>();
+  m.items = r.pods<std::uint32_t>();
+  if (!r.ok() || !r.at_end()) bad("is truncated or too long");
+  if (m.nx < 1 || m.ny < 1 || !(m.cell > 0.0) || m.inv_cell != 1.0 / m.cell) bad("has no grid");
+  const std::size_t n_cells = static_cast<std::size_t>(m.nx) * static_cast<std::size_t>(m.ny);
+  if (m.covered.size() != n_cells || m.start.size() != n_cells + 1 || m.start.front() != 0 ||
+      m.start.back() != m.items.size()) {
+    bad("has a grid of the wrong size");
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) {
+    if (m.start[c] > m.start[c + 1]) bad("has a grid of the wrong size");
+  }
+  for (const std::uint32_t item : m.items) {
+    const bool cover = (item & Impl::kCoverBit) != 0;
+    const std::uint32_t i = item & ~Impl::kCoverBit;
+    if (cover ? i >= m.polygons.size() : i >= m.triangles.size()) bad("lists no such item");
+  }
+  // What build() derives from the polygons and the grid.
+  for (const Box& b : m.boxes) {
+    m.extent.add({b.min_x, b.min_y});
+    m.extent.add({b.max_x, b.max_y});
+  }
+  if (!m.boxes.empty() && (m.origin_x != m.extent.min_x || m.origin_y != m.extent.min_y)) {
+    bad("is for other polygons");
+  }
+  m.fill_blocks();
+  return index;
 }
 
 PolygonIndex::~PolygonIndex() = default;

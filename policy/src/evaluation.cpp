@@ -27,6 +27,7 @@
 #include <s2sim/policy/score_table.h>
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/scenarios/split_definition.h>
+#include <s2sim/scoring/reference_cache.h>
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/scoring/scene_scorer.h>
@@ -501,6 +502,7 @@ struct SceneEvaluation {
   GuardedPolicy* policy = nullptr;  // null: rescore the stored trajectory
   const SensorSetup* sensors = nullptr;
   fs::path aux_dir = {};  // where auxiliary outputs of plans go; empty: nowhere
+  scoring::ReferenceCache* references = nullptr;  // PDM-Closed's stored plans, if any
 
   SceneResult run(const scenarios::SceneSummary& summary, const SceneResult* stored) const {
     SceneResult r;
@@ -523,7 +525,9 @@ struct SceneEvaluation {
       const scenarios::Scene scene = store.load(summary.token);
       const maps::Map& map = maps_by_name.at(scene.map_name);
       const scoring::ScorerVersion version = scoring::scorer_version(mode);
-      const scoring::PreparedScene prepared = scoring::prepare_scene(scene, map, version);
+      const scoring::PreparedScene prepared = references
+                                                  ? references->prepare(scene, map)
+                                                  : scoring::prepare_scene(scene, map, version);
       if (!stored) {
         BuiltinWorld world{&scene, prepared.context.ego, prepared.context.pdm_closed_trajectory};
         SensorInputs sensor_inputs;
@@ -902,7 +906,7 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
 
 EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
                              const std::string& out_dir, int jobs_option,
-                             ProgressDisplay progress) {
+                             ProgressDisplay progress, const std::string& reference_cache_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path dir(run_dir);
   const nlohmann::json manifest = json_input::parse_file((dir / "manifest.json").string());
@@ -956,6 +960,13 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
   scoring::SceneMaps maps;
   const SceneMapTable maps_by_name = load_maps(maps, scenes, jobs);
   SceneEvaluation rescoring{store, maps_by_name, mode, sampling, nullptr};
+  std::optional<scoring::ReferenceCache> references;
+  if (!reference_cache_dir.empty()) {
+    references.emplace(reference_cache_dir,
+                       scoring::reference_key(store.metadata().split_hash, maps_by_name.loaded,
+                                              scoring::scorer_version(mode)));
+    rescoring.references = &*references;
+  }
   EvaluationResult result;
   result.scenes.resize(scenes.size());
   ProgressMeter meter("rescore " + label, scenes.size(), progress_style(progress));
@@ -967,6 +978,7 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
     });
   });
   meter.finish();
+  if (references) references->save();
   if (mode == ScoringMode::kNavsimV2) apply_two_frame_comfort(result.scenes);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

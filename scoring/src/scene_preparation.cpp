@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -100,10 +102,9 @@ bool red_at(const RedAt& lights, const std::string& connector, int sample) {
   return it != lights.end() && it->second->red[static_cast<std::size_t>(sample)];
 }
 
-}  // namespace
-
-PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
-                            ScorerVersion version) {
+// prepare_scene, planning PDM-Closed unless `known_pdm_closed` holds its trajectory.
+PreparedScene prepare(const scenarios::Scene& scene, const maps::Map& map, ScorerVersion version,
+                      std::span<const sim::Pose2> known_pdm_closed) {
   if (scene.map_name != map.name()) {
     fail(scene, "is on map '" + scene.map_name + "', but map '" + map.name() + "' was given");
   }
@@ -237,10 +238,30 @@ PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
   in.red_light_connector_ids = planner_red_lights;
   in.map = drivable;
   in.version = version;
-  out.pdm_closed = plan_pdm_closed(in);
+  if (known_pdm_closed.empty()) {
+    out.pdm_closed = plan_pdm_closed(in);
+  } else {
+    out.pdm_closed.trajectory.assign(known_pdm_closed.begin(), known_pdm_closed.end());
+  }
   c.pdm_closed_trajectory = out.pdm_closed.trajectory;
   out.drivable_map = std::move(drivable);
   return out;
+}
+
+}  // namespace
+
+PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
+                            ScorerVersion version) {
+  return prepare(scene, map, version, {});
+}
+
+PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
+                            ScorerVersion version,
+                            std::span<const sim::Pose2> known_pdm_closed_trajectory) {
+  if (known_pdm_closed_trajectory.empty()) {
+    throw std::invalid_argument("prepare_scene: the known PDM-Closed trajectory is empty");
+  }
+  return prepare(scene, map, version, known_pdm_closed_trajectory);
 }
 
 }  // namespace s2sim::scoring

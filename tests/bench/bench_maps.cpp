@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -255,6 +256,30 @@ void BM_LoadFromCache(benchmark::State& state, const char* name) {
   ::unsetenv("S2SIM_CACHE_DIR");
 }
 
+// What a cache load cost before format 5 kept the indices: the map data read from the file,
+// then both polygon indices triangulated and gridded again.
+void BM_LoadFromCacheRebuildingIndices(benchmark::State& state, const char* name) {
+  const Map imported(import_sumo_network(network_path(name)));
+  const std::string bytes = serialize_compiled_map(imported);
+  for (auto _ : state) {
+    std::optional<MapData> data = deserialize_map_data(
+        std::string_view(bytes).substr(0, serialize_map_data(imported.data()).size()));
+    const Map m(std::move(*data));
+    benchmark::DoNotOptimize(m.polygons().size());
+  }
+}
+
+// The same file read with its stored indices (what load_map does from format 5 on).
+void BM_LoadFromCacheStoredIndices(benchmark::State& state, const char* name) {
+  const Map imported(import_sumo_network(network_path(name)));
+  const std::string bytes = serialize_compiled_map(imported);
+  for (auto _ : state) {
+    std::optional<Map> m = deserialize_compiled_map(bytes);
+    if (!m) state.SkipWithError("the compiled map does not read back");
+    benchmark::DoNotOptimize(m->polygons().size());
+  }
+}
+
 void register_all() {
   for (const char* name : kMaps) {
     const std::string n(name);
@@ -278,6 +303,14 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->Iterations(n == "lust" ? 1 : 3);
     benchmark::RegisterBenchmark(("LoadFromCache/" + n).c_str(), BM_LoadFromCache, name)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+    benchmark::RegisterBenchmark(("LoadFromCache/rebuilding_indices/" + n).c_str(),
+                                 BM_LoadFromCacheRebuildingIndices, name)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+    benchmark::RegisterBenchmark(("LoadFromCache/stored_indices/" + n).c_str(),
+                                 BM_LoadFromCacheStoredIndices, name)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
   }

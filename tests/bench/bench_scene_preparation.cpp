@@ -72,6 +72,27 @@ void BM_PrepareScene(benchmark::State& state, const std::string& map_name) {
   state.counters["scenes"] = static_cast<double>(m.scenes.size());
 }
 
+// prepare_scene with PDM-Closed's trajectory already known (a warm `rescore --reference-cache`):
+// everything but the planning.
+void BM_PrepareSceneKnownReference(benchmark::State& state, const std::string& map_name) {
+  const MapScenes& m = scenes_on(map_name);
+  if (m.scenes.empty()) {
+    state.SkipWithError("no scenes mined on this map");
+    return;
+  }
+  const auto version = static_cast<ScorerVersion>(state.range(0));
+  std::vector<std::vector<sim::Pose2>> references;
+  for (const scenarios::Scene& scene : m.scenes) {
+    references.push_back(prepare_scene(scene, m.map->map, version).context.pdm_closed_trajectory);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % m.scenes.size();
+    const PreparedScene p = prepare_scene(m.scenes[k], m.map->map, version, references[k]);
+    benchmark::DoNotOptimize(p.context.pdm_closed_trajectory.data());
+  }
+}
+
 // What an evaluation pays per scene and submission: preparation, the scorer's own setup
 // (PDM-Closed's reference rolled out and scored, the human pass in v2) and one submission.
 void BM_PrepareAndScoreOne(benchmark::State& state, const std::string& map_name) {
@@ -95,6 +116,11 @@ void register_all() {
     if (scenarios::MapSearchPath::defaults().find(name).empty()) continue;
     benchmark::RegisterBenchmark((std::string("BM_PrepareScene/") + name).c_str(), BM_PrepareScene,
                                  std::string(name))
+        ->Arg(0)
+        ->Arg(1)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((std::string("BM_PrepareSceneKnownReference/") + name).c_str(),
+                                 BM_PrepareSceneKnownReference, std::string(name))
         ->Arg(0)
         ->Arg(1)
         ->Unit(benchmark::kMicrosecond);

@@ -101,6 +101,69 @@ TEST_F(MapStore, CorruptOrTruncatedCacheFilesAreRebuiltNotTrusted) {
   EXPECT_TRUE(load_map(net()).from_cache);  // the rebuilt file replaced the corrupt one
 }
 
+TEST_F(MapStore, ACachedMapKeepsItsIndicesAndAnswersAsTheImport) {
+  const LoadedMap first = load_map(net());
+  const LoadedMap second = load_map(net());
+  ASSERT_TRUE(second.from_cache);
+  // The stored triangulation and grid are the built ones, byte for byte.
+  EXPECT_EQ(second.map.built_indices(), first.map.built_indices());
+  EXPECT_EQ(second.map.polygon_index().stats().triangles,
+            first.map.polygon_index().stats().triangles);
+  // And every query agrees, on a 0.37 m lattice over the road (borders included by chance).
+  int inside = 0;
+  for (double x = -5.0; x <= 105.0; x += 0.37) {
+    for (double y = -9.0; y <= 9.0; y += 0.37) {
+      const Point2 p{x, y};
+      ASSERT_EQ(second.map.in_drivable_area(p), first.map.in_drivable_area(p)) << x << "," << y;
+      ASSERT_EQ(second.map.lanes_containing(p), first.map.lanes_containing(p)) << x << "," << y;
+      inside += first.map.in_drivable_area(p) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+}
+
+TEST_F(MapStore, OldFormatCacheFilesAreRebuiltNotMisread) {
+  const LoadedMap first = load_map(net());
+  const std::string data_only = serialize_map_data(first.map.data());
+  const std::string full = serialize_compiled_map(first.map);
+  ASSERT_TRUE(deserialize_compiled_map(full).has_value());
+  // Format 4 held the map data alone (same layout, version 4, a valid checksum).
+  std::string format4 = data_only;
+  format4[8] = 4;
+  EXPECT_FALSE(deserialize_compiled_map(format4).has_value());
+  EXPECT_FALSE(deserialize_compiled_map(data_only).has_value());  // no indices
+  std::string bad_index = full;
+  bad_index[full.size() - 5] ^= 0x21;  // inside the indices: their checksum fails
+  EXPECT_FALSE(deserialize_compiled_map(bad_index).has_value());
+  EXPECT_FALSE(deserialize_compiled_map(full.substr(0, full.size() - 1)).has_value());
+  // Indices of another map with a valid checksum: they do not fit and are not used.
+  const LoadedMap other = load_map(kData + "signalised_t.net.xml");
+  const std::string swapped =
+      data_only + serialize_compiled_map(other.map).substr(
+                      serialize_map_data(other.map.data()).size());
+  EXPECT_FALSE(deserialize_compiled_map(swapped).has_value());
+
+  { std::ofstream(first.cache_file, std::ios::binary | std::ios::trunc) << format4; }
+  const LoadedMap again = load_map(net());
+  EXPECT_FALSE(again.from_cache);
+  EXPECT_NE(again.cache_warning.find(first.cache_file + ": the compiled map cannot be used"),
+            std::string::npos)
+      << again.cache_warning;
+  const LoadedMap third = load_map(net());
+  EXPECT_TRUE(third.from_cache);  // the rebuilt file replaced the old one
+  EXPECT_EQ(third.map.built_indices(), first.map.built_indices());
+}
+
+TEST_F(MapStore, TheCompiledMapHashFollowsTheData) {
+  const LoadedMap first = load_map(net());
+  const std::string hash = compiled_map_hash(first.map.data());
+  EXPECT_EQ(hash.size(), 64u);
+  EXPECT_EQ(compiled_map_hash(load_map(net()).map.data()), hash);
+  MapData moved = first.map.data();
+  moved.lanes[0].centreline[0].x += 1e-9;
+  EXPECT_NE(compiled_map_hash(moved), hash);
+}
+
 TEST_F(MapStore, NoCacheOptionImportsAndWritesNothing) {
   const LoadedMap m = load_map(net(), {.use_cache = false, .import = {}});
   EXPECT_FALSE(m.from_cache);

@@ -75,6 +75,45 @@ TEST(PolygonIndex, AgreesWithBruteForceOnRandomPoints) {
   }
 }
 
+TEST(PolygonIndex, ABuiltStateRestoresTheSameIndex) {
+  std::vector<MapPolygon> polys;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  for (int i = 0; i < 60; ++i) {
+    const double x = u(rng), y = u(rng);
+    polys.push_back({"p" + std::to_string(i),
+                     i % 3 ? MapLayer::kRoadblock : MapLayer::kLane,
+                     {{x, y}, {x + 7, y + 1}, {x + 5, y + 6}, {x + 2, y + 2}, {x - 1, y + 4}}});
+  }
+  const PolygonIndex built(polys, 2.0);
+  const std::string state = built.built_state();
+  const PolygonIndex restored = PolygonIndex::from_built_state(polys, state);
+  EXPECT_EQ(restored.built_state(), state);
+  EXPECT_EQ(restored.stats().triangles, built.stats().triangles);
+  EXPECT_EQ(restored.stats().cell_size_m, 2.0);
+  EXPECT_EQ(restored.find("p7"), std::optional<std::size_t>(7));
+  std::vector<std::uint32_t> a, b;
+  for (int k = 0; k < 5000; ++k) {
+    const Point2 p{u(rng), u(rng)};
+    a.clear(), b.clear();
+    built.polygons_containing(p, kAllLayers, a);
+    restored.polygons_containing(p, kAllLayers, b);
+    ASSERT_EQ(a, b) << p.x << "," << p.y;
+    ASSERT_EQ(built.any_contains(p, layer_bit(MapLayer::kLane)),
+              restored.any_contains(p, layer_bit(MapLayer::kLane)));
+  }
+  // A state is for its polygons: other polygons, a cut or a lengthened state are refused.
+  std::vector<MapPolygon> fewer(polys.begin(), polys.end() - 1);
+  EXPECT_THROW(PolygonIndex::from_built_state(fewer, state), std::invalid_argument);
+  std::vector<MapPolygon> moved = polys;
+  for (Point2& p : moved[0].ring) p.x -= 500.0;  // moves the grid's origin
+  EXPECT_THROW(PolygonIndex::from_built_state(moved, state), std::invalid_argument);
+  EXPECT_THROW(PolygonIndex::from_built_state(polys, state.substr(0, state.size() - 4)),
+               std::invalid_argument);
+  EXPECT_THROW(PolygonIndex::from_built_state(polys, state + "x"), std::invalid_argument);
+  EXPECT_THROW(PolygonIndex::from_built_state(polys, ""), std::invalid_argument);
+}
+
 TEST(PolygonIndex, RejectsDegenerateInput) {
   EXPECT_THROW(PolygonIndex({{"x", MapLayer::kLane, {{0, 0}, {1, 1}}}}), std::invalid_argument);
 }

@@ -273,5 +273,36 @@ TEST(Evaluation, RescoreGivesWhatAFreshRunOfThatScorerGives) {
   EXPECT_EQ(read(dir.file("v2/scores.csv")), read(dir.file("v1/rescored/scores.csv")));
 }
 
+// --reference-cache: the same scores.csv cold and warm, for 1 and 2 jobs, and the same cache file.
+TEST(Evaluation, RescoreWithAReferenceCacheGivesTheSameFiles) {
+  TempDir dir;
+  const std::string store = make_store(dir);
+  run_evaluation(options(store, dir.file("run"), "constant_velocity"));
+  for (const auto mode : {scoring::ScoringMode::kNavsimV1, scoring::ScoringMode::kNavsimV2}) {
+    const std::string plain = dir.file("run/plain");
+    rescore_run(dir.file("run"), mode, plain, 2, ProgressDisplay::kNone);
+    const std::string expected = read(plain + "/scores.csv");
+    ASSERT_NE(expected.find("00000000000000b2,True"), std::string::npos) << expected;
+    const std::string cache = dir.file("refs");
+    rescore_run(dir.file("run"), mode, dir.file("run/cold"), 2, ProgressDisplay::kNone, cache);
+    ASSERT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()),
+              mode == scoring::ScoringMode::kNavsimV1 ? 1 : 2);
+    const std::string suffix = mode == scoring::ScoringMode::kNavsimV1 ? "-v1.s2ref" : "-v2.s2ref";
+    std::string file;
+    for (const auto& e : fs::directory_iterator(cache)) {
+      if (e.path().string().ends_with(suffix)) file = e.path().string();
+    }
+    ASSERT_FALSE(file.empty());
+    const std::string cold_file = read(file);
+    rescore_run(dir.file("run"), mode, dir.file("run/warm"), 1, ProgressDisplay::kNone, cache);
+    EXPECT_EQ(read(dir.file("run/cold/scores.csv")), expected);
+    EXPECT_EQ(read(dir.file("run/warm/scores.csv")), expected);
+    EXPECT_EQ(read(file), cold_file);  // nothing planned, nothing rewritten
+    fs::remove(file);
+    rescore_run(dir.file("run"), mode, dir.file("run/cold1"), 1, ProgressDisplay::kNone, cache);
+    EXPECT_EQ(read(file), cold_file);  // the same bytes for 1 job as for 2
+  }
+}
+
 }  // namespace
 }  // namespace s2sim::policy

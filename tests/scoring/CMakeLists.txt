@@ -8,6 +8,7 @@ s2sim_test(test_scoring
     metrics_test.cpp
     pdm_closed_test.cpp
     polygon_predicates_test.cpp
+    reference_cache_test.cpp
     savitzky_golay_test.cpp
     scene_maps_test.cpp
     scene_preparation_test.cpp

@@ -143,6 +143,10 @@ struct LaneMatch {
 class Map {
  public:
   explicit Map(MapData data);
+  // The same with the query indices as built_indices() gave them for this data (the
+  // compiled-map cache): nothing is triangulated. Throws std::invalid_argument when they are not
+  // intact or not for this data.
+  Map(MapData data, std::string_view built_indices);
   ~Map();
   Map(Map&&) noexcept;
   Map& operator=(Map&&) noexcept;
@@ -158,6 +162,7 @@ class Map {
   const std::vector<MapPolygon>& polygons() const { return data_.polygons; }
   const PolygonIndex& polygon_index() const;
   Bounds bounds() const;
+  std::string built_indices() const;  // the polygon indices' built state, as bytes
 
   std::optional<std::uint32_t> find_lane(std::string_view id) const;       // lane or connector
   std::optional<std::uint32_t> find_roadblock(std::string_view id) const;  // either kind
@@ -198,6 +203,7 @@ class Map {
                                         bool include_connectors = true) const;
 
  private:
+  void index_lookups();  // the id tables, segment grid and bounds (cheap; never stored)
   struct Index;
   MapData data_;
   std::unique_ptr<Index> index_;

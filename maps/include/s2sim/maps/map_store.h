@@ -27,6 +27,16 @@ std::string map_cache_dir();
 std::string serialize_map_data(const MapData& data);
 std::optional<MapData> deserialize_map_data(std::string_view bytes);
 
+// SHA-256 (hex) of the compiled map's bytes in that format: equal for two maps exactly when
+// everything a query can see is equal (what caches of results computed on a map are keyed by).
+std::string compiled_map_hash(const MapData& data);
+
+// A cache file: the map data as above, then the built state of the map's polygon indices
+// (their own magic, size and checksum), so a cached map loads without triangulating. nullopt
+// for anything that is not an intact file of this format whose indices fit its data.
+std::string serialize_compiled_map(const Map& map);
+std::optional<Map> deserialize_compiled_map(std::string_view bytes);
+
 struct LoadOptions {
   bool use_cache = true;  // read and write the cache
   ImportOptions import = {};

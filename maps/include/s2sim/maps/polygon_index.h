@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -49,6 +50,13 @@ class PolygonIndex {
   // Euclidean distance from `p` to polygon `index` (0 inside or on the border).
   double distance(std::size_t index, const Point2& p) const;
 
+  // The built triangulation and grid as bytes, and an index made from those bytes and the same
+  // polygons without triangulating again: the compiled-map cache keeps them, since building is
+  // most of a cached map's load. Answers are the built index's. from_built_state throws
+  // std::invalid_argument when the bytes are not an intact state for these polygons.
+  std::string built_state() const;
+  static PolygonIndex from_built_state(std::vector<MapPolygon> polygons, std::string_view state);
+
   // Size figures for reports and benchmarks.
   struct Stats {
     std::size_t triangles = 0;
@@ -61,6 +69,7 @@ class PolygonIndex {
   Stats stats() const;
 
  private:
+  PolygonIndex();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -91,10 +91,13 @@ struct EvaluationResult {
 EvaluationResult run_evaluation(const EvaluationOptions& options);
 
 // Re-scores a finished run's trajectories with another scorer mode (`s2sim rescore`), writing
-// scores.csv and summary.json of the new mode into `out_dir`.
+// scores.csv and summary.json of the new mode into `out_dir`. With `reference_cache_dir`,
+// PDM-Closed's references are taken from (and added to) a scoring::ReferenceCache there: the
+// same files, fewer plans.
 EvaluationResult rescore_run(const std::string& run_dir, scoring::ScoringMode mode,
                              const std::string& out_dir, int jobs,
-                             ProgressDisplay progress = ProgressDisplay::kAuto);
+                             ProgressDisplay progress = ProgressDisplay::kAuto,
+                             const std::string& reference_cache_dir = {});
 
 // Writes scores.csv, trajectories.json and summary.json of a run's scenes (split order) into
 // `run_dir` and fills result.summary and result.table: the end of run_evaluation, and what

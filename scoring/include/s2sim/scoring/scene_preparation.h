@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <s2sim/maps/map.h>
@@ -36,6 +37,12 @@ struct PreparedScene {
 // s2sim's.
 PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
                             ScorerVersion version);
+// The same with PDM-Closed's 51 poses already known (ReferenceCache: what an earlier
+// prepare_scene planned for this scene, map and version): nothing is planned, and
+// PreparedScene::pdm_closed holds only that trajectory (no proposal scores, chosen_proposal 0).
+PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
+                            ScorerVersion version,
+                            std::span<const sim::Pose2> known_pdm_closed_trajectory);
 
 // The route lane farther than this from the ego footprint makes a scene unpreparable: NAVSIM
 // would plan along a centreline that is not where the ego is.

@@ -1,0 +1,216 @@
+#include "s2sim/scoring/reference_cache.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <type_traits>
+
+#include <s2sim/maps/map_store.h>
+#include <s2sim/sim/atomic_file.h>
+#include <s2sim/sim/content_hash.h>
+#include <s2sim/sim/input_error.h>
+#include <s2sim/sim/version.h>
+
+namespace s2sim::scoring {
+namespace {
+
+constexpr char kMagic[8] = {'S', '2', 'S', 'I', 'M', 'R', 'E', 'F'};
+// Bump when the file layout changes, or when PDM-Closed or scene preparation plan differently
+// without a new git revision (a dirty tree).
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 32;
+// A PDM-Closed trajectory has 51 poses; anything longer is not one of ours.
+constexpr std::uint32_t kMaxPoses = 1024;
+
+const char* version_name(ScorerVersion v) {
+  return v == ScorerVersion::kNavsimV2 ? "v2" : "v1";
+}
+
+template <typename T>
+void put(std::string& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void put_str(std::string& out, std::string_view s) {
+  put(out, static_cast<std::uint32_t>(s.size()));
+  out += s;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string_view in) : in_(in) {}
+  bool ok() const { return ok_; }
+  bool at_end() const { return pos_ == in_.size(); }
+  template <typename T>
+  T get() {
+    T v{};
+    if (!ok_ || in_.size() - pos_ < sizeof v) {
+      ok_ = false;
+      return v;
+    }
+    std::memcpy(&v, in_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  std::string str() {
+    const auto n = get<std::uint32_t>();
+    if (!ok_ || in_.size() - pos_ < n) {
+      ok_ = false;
+      return {};
+    }
+    std::string s(in_.substr(pos_, n));
+    pos_ += n;
+    return s;
+  }
+
+ private:
+  std::string_view in_;
+  std::size_t pos_ = 0;
+  bool ok_ = true;
+};
+
+std::array<std::uint8_t, 32> checksum_of(std::string_view payload) {
+  sim::Sha256 h;
+  h.update(payload);
+  return h.finish();
+}
+
+}  // namespace
+
+ReferenceKey reference_key(std::string split_hash,
+                           const std::map<std::string, const maps::Map*>& maps_by_name,
+                           ScorerVersion version) {
+  ReferenceKey key;
+  key.split_hash = std::move(split_hash);
+  for (const auto& [name, map] : maps_by_name) {
+    key.map_hashes.emplace(name, maps::compiled_map_hash(map->data()));
+  }
+  key.version = version;
+  return key;
+}
+
+std::string reference_key_text(const ReferenceKey& key) {
+  std::string text = "s2sim-reference/" + std::to_string(kFormatVersion) + " s2sim " + kVersion +
+                     " " + kGitRevision + " scorer " + version_name(key.version) + " split " +
+                     key.split_hash;
+  for (const auto& [name, hash] : key.map_hashes) text += " map " + name + " " + hash;
+  return text;
+}
+
+std::string serialize_references(
+    std::string_view key_text,
+    const std::map<std::string, std::vector<sim::Pose2>, std::less<>>& trajectories) {
+  std::string payload;
+  put_str(payload, key_text);
+  put(payload, static_cast<std::uint32_t>(trajectories.size()));
+  for (const auto& [token, poses] : trajectories) {
+    put_str(payload, token);
+    put(payload, static_cast<std::uint32_t>(poses.size()));
+    for (const sim::Pose2& p : poses) put(payload, p.x), put(payload, p.y), put(payload, p.heading);
+  }
+  std::string out(kMagic, sizeof kMagic);
+  put(out, kFormatVersion);
+  put(out, static_cast<std::uint64_t>(payload.size()));
+  for (const std::uint8_t b : checksum_of(payload)) put(out, b);
+  return out + payload;
+}
+
+ReadReferences deserialize_references(std::string_view bytes) {
+  ReadReferences out;
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    return out;
+  }
+  Reader h(bytes.substr(sizeof kMagic, kHeaderBytes - sizeof kMagic));
+  const auto version = h.get<std::uint32_t>();
+  const auto size = h.get<std::uint64_t>();
+  std::array<std::uint8_t, 32> checksum{};
+  for (std::uint8_t& b : checksum) b = h.get<std::uint8_t>();
+  const std::string_view payload = bytes.substr(kHeaderBytes);
+  if (version != kFormatVersion || size != payload.size() || checksum_of(payload) != checksum) {
+    return out;
+  }
+  Reader r(payload);
+  ReadReferences read;
+  read.key_text = r.str();
+  const auto count = r.get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < count && r.ok(); ++i) {
+    std::string token = r.str();
+    const auto n = r.get<std::uint32_t>();
+    if (n == 0 || n > kMaxPoses) return out;
+    std::vector<sim::Pose2> poses(n);
+    for (sim::Pose2& p : poses) {
+      p.x = r.get<double>(), p.y = r.get<double>(), p.heading = r.get<double>();
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading)) return out;
+    }
+    if (!read.trajectories.emplace(std::move(token), std::move(poses)).second) return out;
+  }
+  if (!r.ok() || !r.at_end()) return out;
+  read.ok = true;
+  return read;
+}
+
+ReferenceCache::ReferenceCache(std::string dir, const ReferenceKey& key)
+    : dir_(std::move(dir)),
+      file_(dir_ + "/" + key.split_hash + "-" + version_name(key.version) + ".s2ref"),
+      key_text_(reference_key_text(key)),
+      version_(key.version) {
+  std::ifstream in(file_, std::ios::binary);
+  if (!in) return;  // nothing stored yet
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ReadReferences read = deserialize_references(bytes);
+  if (!read.ok) {
+    warning_ = file_ + ": the reference cache is corrupt or of another format; planning again";
+  } else if (read.key_text != key_text_) {
+    warning_ = file_ +
+               ": the reference cache was made for other maps, scorer or s2sim build; planning "
+               "again";
+  } else {
+    trajectories_ = std::move(read.trajectories);
+    stored_ = trajectories_.size();
+  }
+  if (!warning_.empty()) std::fprintf(stderr, "s2sim: warning: %s\n", warning_.c_str());
+}
+
+std::size_t ReferenceCache::stored() const {
+  const std::lock_guard lock(mutex_);
+  return stored_;
+}
+
+std::size_t ReferenceCache::planned() const {
+  const std::lock_guard lock(mutex_);
+  return planned_;
+}
+
+PreparedScene ReferenceCache::prepare(const scenarios::Scene& scene, const maps::Map& map) {
+  std::vector<sim::Pose2> known;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = trajectories_.find(scene.token);
+    if (it != trajectories_.end()) known = it->second;
+  }
+  if (!known.empty()) return prepare_scene(scene, map, version_, known);
+  PreparedScene prepared = prepare_scene(scene, map, version_);
+  if (prepared.pdm_closed.trajectory.empty()) return prepared;
+  const std::lock_guard lock(mutex_);
+  if (trajectories_.emplace(scene.token, prepared.pdm_closed.trajectory).second) ++planned_;
+  return prepared;
+}
+
+void ReferenceCache::save() const {
+  const std::lock_guard lock(mutex_);
+  if (planned_ == 0) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  try {
+    sim::write_file_atomically(file_, serialize_references(key_text_, trajectories_));
+  } catch (const std::exception& e) {
+    throw InputError(file_ + ": cannot write the reference cache (" + e.what() + ")");
+  }
+}
+
+}  // namespace s2sim::scoring
