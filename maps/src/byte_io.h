@@ -75,13 +75,14 @@ class Reader {
     pos_ += n;
     return s;
   }
-  std::string str64() {
+  // A u64-length field as a view into the input (no copy: index states are tens of MB).
+  std::string_view view64() {
     const auto n = pod<std::uint64_t>();
     if (!ok_ || n > in_.size() - pos_) {
       ok_ = false;
       return {};
     }
-    std::string s(in_.substr(pos_, static_cast<std::size_t>(n)));
+    const std::string_view s = in_.substr(pos_, static_cast<std::size_t>(n));
     pos_ += static_cast<std::size_t>(n);
     return s;
   }

@@ -125,8 +125,8 @@ Map::Map(MapData data) : data_(std::move(data)) {
 
 Map::Map(MapData data, std::string_view built_indices) : data_(std::move(data)) {
   detail::Reader r(built_indices);
-  const std::string all = r.str64();
-  const std::string drivable = r.str64();
+  const std::string_view all = r.view64();
+  const std::string_view drivable = r.view64();
   if (!r.ok() || !r.at_end()) throw std::invalid_argument("Map: stored indices are truncated");
   index_ = std::make_unique<Index>(data_.polygons, all, drivable);
   index_lookups();

@@ -408,10 +408,12 @@ LoadedMap load_map(const std::string& path_or_name, const LoadOptions& options) 
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   if (options.use_cache) {
-    std::ifstream in(cache_file, std::ios::binary);
+    std::ifstream in(cache_file, std::ios::binary | std::ios::ate);
     if (in) {
-      const std::string bytes((std::istreambuf_iterator<char>(in)),
-                              std::istreambuf_iterator<char>());
+      // One read of the whole file (with its indices, tens of MB for a city).
+      std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+      in.seekg(0);
+      if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) bytes.clear();
       if (auto map = deserialize_compiled_map(bytes)) {
         return {std::move(*map), true, elapsed(), cache_file, ""};
       }

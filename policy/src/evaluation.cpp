@@ -905,8 +905,8 @@ EvaluationResult run_evaluation(const EvaluationOptions& o) {
 }
 
 EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
-                             const std::string& out_dir, int jobs_option,
-                             ProgressDisplay progress, const std::string& reference_cache_dir) {
+                             const std::string& out_dir, int jobs_option, ProgressDisplay progress,
+                             const std::string& reference_cache_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path dir(run_dir);
   const nlohmann::json manifest = json_input::parse_file((dir / "manifest.json").string());

@@ -1,5 +1,6 @@
 #include "s2sim/scoring/reference_cache.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -7,7 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <type_traits>
 
 #include <s2sim/maps/map_store.h>
@@ -159,9 +159,11 @@ ReferenceCache::ReferenceCache(std::string dir, const ReferenceKey& key)
       file_(dir_ + "/" + key.split_hash + "-" + version_name(key.version) + ".s2ref"),
       key_text_(reference_key_text(key)),
       version_(key.version) {
-  std::ifstream in(file_, std::ios::binary);
+  std::ifstream in(file_, std::ios::binary | std::ios::ate);
   if (!in) return;  // nothing stored yet
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) bytes.clear();
   ReadReferences read = deserialize_references(bytes);
   if (!read.ok) {
     warning_ = file_ + ": the reference cache is corrupt or of another format; planning again";

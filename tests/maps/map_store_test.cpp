@@ -138,9 +138,8 @@ TEST_F(MapStore, OldFormatCacheFilesAreRebuiltNotMisread) {
   EXPECT_FALSE(deserialize_compiled_map(full.substr(0, full.size() - 1)).has_value());
   // Indices of another map with a valid checksum: they do not fit and are not used.
   const LoadedMap other = load_map(kData + "signalised_t.net.xml");
-  const std::string swapped =
-      data_only + serialize_compiled_map(other.map).substr(
-                      serialize_map_data(other.map.data()).size());
+  const std::string swapped = data_only + serialize_compiled_map(other.map).substr(
+                                              serialize_map_data(other.map.data()).size());
   EXPECT_FALSE(deserialize_compiled_map(swapped).has_value());
 
   { std::ofstream(first.cache_file, std::ios::binary | std::ios::trunc) << format4; }
