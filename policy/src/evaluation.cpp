@@ -978,7 +978,6 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
     });
   });
   meter.finish();
-  if (references) references->save();
   if (mode == ScoringMode::kNavsimV2) apply_two_frame_comfort(result.scenes);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -990,6 +989,8 @@ EvaluationResult rescore_run(const std::string& run_dir, ScoringMode mode,
       summary_json(label, policy_name, mode, result.scenes, 0, result.wall_seconds, jobs);
   sim::write_file_atomically((out / "summary.json").string(), result.summary.dump(2) + "\n");
   result.table = summary_table(label, policy_name, mode, result.scenes, result.wall_seconds);
+  // After the scores: a cache that cannot be written fails the command but loses no result.
+  if (references) references->save();
   return result;
 }
 
