@@ -690,6 +690,9 @@ PolygonIndex PolygonIndex::from_built_state(std::vector<MapPolygon> polygons,
     if (t.polygon >= m.polygons.size() || t.layer != m.layers[t.polygon] || t.open_edges > 7) {
       bad("has a triangle of no polygon");
     }
+    for (const Point2* v : {&t.a, &t.b, &t.c}) {
+      if (!std::isfinite(v->x) || !std::isfinite(v->y)) bad("has a non-finite triangle corner");
+    }
     m.ring_tested += t.ring_test ? 1 : 0;
   }
   m.origin_x = r.pod<double>(), m.origin_y = r.pod<double>();
