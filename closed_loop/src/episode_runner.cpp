@@ -105,6 +105,7 @@ Episode run_episode(const EpisodeWorld& world, policy::Policy& policy, Backgroun
   episode.agents.reserve(static_cast<std::size_t>(num_steps) + 1);
   episode.ego.push_back(ego_state_of_sample(log.ego[scenarios::kCurrentSample]));
   episode.agents.emplace_back(agents.current().begin(), agents.current().end());
+  episode.unrestored_objects = agents.unrestored();
 
   const policy::PolicyInfo& info = policy.info();
   const bool prepare = needs_prepared_scene(info);

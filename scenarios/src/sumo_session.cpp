@@ -1,5 +1,6 @@
 #include "s2sim/scenarios/sumo_session.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -91,12 +92,14 @@ struct SumoSession::Impl {
         anchor, libsumo::CMD_GET_PERSON_VARIABLE, 1e9,
         {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_ROAD_ID,
          libsumo::VAR_LANEPOSITION});
+    traffic_lights.clear();
     for (const std::string& tl : libsumo::TrafficLight::getIDList()) {
       libsumo::TrafficLight::subscribe(tl, {libsumo::TL_RED_YELLOW_GREEN_STATE});
       traffic_lights.push_back({tl, {}});
     }
     subscribed = true;
   }
+
 };
 
 SumoSession::SumoSession(const SumoSessionOptions& in) {
@@ -116,7 +119,7 @@ SumoSession::SumoSession(const SumoSessionOptions& in) {
                                    "--step-length",
                                    format_number(in.step_length_s, "%.3f"),
                                    "--begin",
-                                   "0",
+                                   format_number(in.begin_s, "%.1f"),
                                    "--end",
                                    format_number(in.end_s, "%.1f"),
                                    "--seed",
@@ -168,6 +171,7 @@ SumoSession::SumoSession(const SumoSessionOptions& in) {
   const std::vector<std::string> junctions = libsumo::Junction::getIDList();
   if (junctions.empty()) throw InputError(in.net_file + ": network without junctions");
   impl_->anchor = junctions.front();
+  impl_->time_s = in.begin_s;
 }
 
 SumoSession::~SumoSession() = default;
@@ -304,7 +308,8 @@ void SumoSession::add_vehicle(const SumoVehicleInsertion& v) {
   const std::string route_id = "s2sim-route-" + v.id;
   try {
     libsumo::Route::add(route_id, v.route_edges);
-    libsumo::Vehicle::add(v.id, route_id, v.type_id, "now", std::to_string(v.lane_index),
+    libsumo::Vehicle::add(v.id, route_id, v.type_id, "now",
+                          v.lane_index < 0 ? "best" : std::to_string(v.lane_index),
                           format_number(v.lane_position_m, "%.4f"),
                           format_number(v.speed_mps, "%.4f"));
   } catch (const libsumo::TraCIException& e) {
@@ -327,6 +332,109 @@ void SumoSession::set_speed_mode(const std::string& id, int speed_mode) {
 
 void SumoSession::set_lane_change_mode(const std::string& id, int lane_change_mode) {
   libsumo::Vehicle::setLaneChangeMode(id, lane_change_mode);
+}
+
+void SumoSession::set_previous_speed(const std::string& id, double speed_mps) {
+  libsumo::Vehicle::setPreviousSpeed(id, speed_mps);
+}
+
+void SumoSession::move_to_lane(const std::string& id, const std::string& lane_id,
+                               double lane_position_m) {
+  const std::string where = "vehicle " + id + ": SUMO cannot place it at " +
+                            format_number(lane_position_m, "%.2f") + " m on lane " + lane_id;
+  try {
+    // SUMO asserts (and aborts) rather than refusing a position off the lane.
+    const double length_m = libsumo::Lane::getLength(lane_id);
+    if (!(lane_position_m >= 0.0 && lane_position_m <= length_m)) {
+      throw InputError(where + ": the lane is " + format_number(length_m, "%.2f") + " m long");
+    }
+    libsumo::Vehicle::moveTo(id, lane_id, lane_position_m);
+  } catch (const libsumo::TraCIException& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+void SumoSession::remove_vehicle(const std::string& id) {
+  libsumo::Vehicle::remove(id);
+}
+
+void SumoSession::add_parking_stop(const std::string& id, const SumoParkingStop& stop) {
+  // Parked for good: the demand's parked vehicles stop for 1e6 s.
+  constexpr double kDuration_s = 1e6;
+  try {
+    if (!stop.parking_area.empty()) {
+      // With the parking-area flag SUMO reads the edge argument as the area's id.
+      libsumo::Vehicle::setStop(id, stop.parking_area, 1.0, 0, kDuration_s,
+                                libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
+    } else {
+      const std::size_t cut = stop.lane.rfind('_');
+      const std::string edge = stop.lane.substr(0, cut);
+      const int index = cut == std::string::npos ? 0 : std::stoi(stop.lane.substr(cut + 1));
+      libsumo::Vehicle::setStop(id, edge, stop.end_position_m, index, kDuration_s,
+                                libsumo::STOP_PARKING);
+    }
+  } catch (const std::exception& e) {
+    throw InputError("vehicle " + id + ": SUMO cannot restore its parking stop on " + stop.lane +
+                     ": " + e.what());
+  }
+}
+
+void SumoSession::add_person(const std::string& id, const std::string& type_id,
+                             const std::vector<std::string>& edges, double position_m,
+                             double speed_mps) {
+  if (edges.empty()) throw InputError("person " + id + ": no walk to restore");
+  try {
+    libsumo::Person::add(id, edges.front(), position_m, libsumo::DEPARTFLAG_NOW, type_id);
+    const double arrival_m = libsumo::Lane::getLength(edges.back() + "_0");
+    libsumo::Person::appendWalkingStage(id, edges, arrival_m, -1.0,
+                                        speed_mps > 0.0 ? speed_mps : -1.0);
+  } catch (const libsumo::TraCIException& e) {
+    throw InputError("person " + id + ": SUMO cannot restore its walk from " + edges.front() +
+                     ": " + e.what());
+  }
+}
+
+void SumoSession::read_state_now() {
+  impl_->actors.clear();
+  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+    SumoActorState s;
+    s.id = id;
+    const libsumo::TraCIPosition pos = libsumo::Vehicle::getPosition(id);
+    s.x = pos.x;
+    s.y = pos.y;
+    s.angle_deg = libsumo::Vehicle::getAngle(id);
+    s.speed_mps = libsumo::Vehicle::getSpeed(id);
+    s.acceleration_mps2 = libsumo::Vehicle::getAcceleration(id);
+    s.lane_id = libsumo::Vehicle::getLaneID(id);
+    s.lane_position_m = libsumo::Vehicle::getLanePosition(id);
+    s.route_index = libsumo::Vehicle::getRouteIndex(id);
+    s.stop_state = libsumo::Vehicle::getStopState(id);
+    impl_->actors.push_back(std::move(s));
+  }
+  for (const std::string& id : libsumo::Person::getIDList()) {
+    SumoActorState s;
+    s.id = id;
+    s.is_person = true;
+    const libsumo::TraCIPosition pos = libsumo::Person::getPosition(id);
+    s.x = pos.x;
+    s.y = pos.y;
+    s.angle_deg = libsumo::Person::getAngle(id);
+    s.speed_mps = libsumo::Person::getSpeed(id);
+    s.lane_id = libsumo::Person::getRoadID(id);
+    s.lane_position_m = libsumo::Person::getLanePosition(id);
+    impl_->actors.push_back(std::move(s));
+  }
+  // In id order, as a step's context subscription reports them.
+  std::sort(impl_->actors.begin(), impl_->actors.end(),
+            [](const SumoActorState& a, const SumoActorState& b) { return a.id < b.id; });
+  if (impl_->traffic_lights.empty()) {
+    for (const std::string& tl : libsumo::TrafficLight::getIDList()) {
+      impl_->traffic_lights.push_back({tl, {}});
+    }
+  }
+  for (SumoTrafficLightState& tl : impl_->traffic_lights) {
+    tl.state = libsumo::TrafficLight::getRedYellowGreenState(tl.id);
+  }
 }
 
 std::string sumo_version() {

@@ -4,3 +4,10 @@ s2sim_test(test_closed_loop
     agents_test.cpp
     episode_scores_test.cpp
   LIBS s2sim_closed_loop)
+
+# SUMO in-process (libsumo): its own suite, one process.
+s2sim_test(test_closed_loop_sumo
+  SOURCES
+    sumo_agents_test.cpp
+    ../scenarios/lsan_suppressions.cpp
+  LIBS s2sim_closed_loop)

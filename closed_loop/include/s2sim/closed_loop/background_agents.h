@@ -3,6 +3,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include <s2sim/closed_loop/episode.h>
 #include <s2sim/scenarios/episode_log.h>
@@ -24,6 +25,8 @@ class BackgroundAgents {
   // Moves every object one step (0.1 s) on; `ego_now` is the ego at the current step (what
   // reactive agents react to).
   virtual void step(const sim::EgoState& ego_now) = 0;
+  // Objects of the scene these agents could not start with (the episode records them).
+  virtual std::vector<UnrestoredObject> unrestored() const { return {}; }
 };
 
 // nuPlan CLS-NR: the log's objects replayed as logged, whatever the ego does. The log must

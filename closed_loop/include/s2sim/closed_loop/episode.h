@@ -64,6 +64,13 @@ struct Infraction {
   double y_m = 0.0;
 };
 
+// An object of the scene the agents could not put into their world, and why (sumo agents: SUMO
+// refused its restore data). The episode goes on without it.
+struct UnrestoredObject {
+  std::string token;
+  std::string reason;
+};
+
 // A simulated episode: what happened at every 0.1 s step k = 0 .. num_steps() (t0 + k * step_s).
 struct Episode {
   std::string scene_token;
@@ -74,6 +81,7 @@ struct Episode {
   std::vector<std::vector<AgentState>> agents;  // per step: the background objects present
   std::vector<PlanRecord> plans;
   std::vector<Infraction> infractions;  // filled by score_episode's caller (episode_scores.h)
+  std::vector<UnrestoredObject> unrestored_objects;  // BackgroundAgents::unrestored()
 
   int num_steps() const { return static_cast<int>(ego.size()) - 1; }
 };

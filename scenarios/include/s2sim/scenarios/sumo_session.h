@@ -30,6 +30,10 @@ struct SumoSessionOptions {
   std::vector<std::string> additional_files;  // parking areas
   std::uint64_t seed = 0;                     // SUMO's --seed (taken modulo 2^31 - 1)
   double end_s = 0.0;                         // SUMO's --end
+  // SUMO's --begin: fixed-time traffic lights start in the phase they have at that time, and
+  // route-file vehicles departing earlier are not loaded (a closed-loop episode starting at a
+  // scene's t0 restores those from the scene instead).
+  double begin_s = 0.0;
   double step_length_s = kStepLength_s;
   // --lateral-resolution; 0 = the sublane model off (a lane change in one step).
   double lateral_resolution_m = kLateralResolution_m;
@@ -77,7 +81,7 @@ struct SumoVehicleInsertion {
   std::string id;
   std::string type_id;
   std::vector<std::string> route_edges;
-  int lane_index = 0;
+  int lane_index = 0;            // -1: the lane SUMO finds best for the route
   double lane_position_m = 0.0;  // front bumper, metres from the lane start
   double speed_mps = 0.0;
 };
@@ -144,6 +148,24 @@ class SumoSession {
   void set_speed(const std::string& vehicle_id, double speed_mps);
   void set_speed_mode(const std::string& vehicle_id, int speed_mode);
   void set_lane_change_mode(const std::string& vehicle_id, int lane_change_mode);
+  // SUMO's setPreviousSpeed: the speed other drivers see the vehicle had in the last step.
+  void set_previous_speed(const std::string& vehicle_id, double speed_mps);
+
+  // Restoring a saved state (a closed-loop episode at a scene's t0).
+  // Places an added vehicle's front bumper at `lane_position_m` on `lane_id` now, without
+  // SUMO's insertion checks (moveTo); the lane must be on its route or connect route edges.
+  void move_to_lane(const std::string& vehicle_id, const std::string& lane_id,
+                    double lane_position_m);
+  void remove_vehicle(const std::string& vehicle_id);
+  // A parking stop for the rest of the simulation (as the demand's parked vehicles have).
+  void add_parking_stop(const std::string& vehicle_id, const SumoParkingStop& stop);
+  // A person of `type_id` at `position_m` on `edges[0]` now, walking `edges` to the end of the
+  // last one at `speed_mps` at most (its type's speed if 0).
+  void add_person(const std::string& person_id, const std::string& type_id,
+                  const std::vector<std::string>& edges, double position_m, double speed_mps);
+  // Reads the state now, between steps (after restoring, before the first step): what the
+  // getters report then. Slower than a step's subscriptions (one call per actor and variable).
+  void read_state_now();
 
  private:
   struct Impl;
