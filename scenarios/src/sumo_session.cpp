@@ -99,7 +99,6 @@ struct SumoSession::Impl {
     }
     subscribed = true;
   }
-
 };
 
 SumoSession::SumoSession(const SumoSessionOptions& in) {
@@ -308,10 +307,9 @@ void SumoSession::add_vehicle(const SumoVehicleInsertion& v) {
   const std::string route_id = "s2sim-route-" + v.id;
   try {
     libsumo::Route::add(route_id, v.route_edges);
-    libsumo::Vehicle::add(v.id, route_id, v.type_id, "now",
-                          v.lane_index < 0 ? "best" : std::to_string(v.lane_index),
-                          format_number(v.lane_position_m, "%.4f"),
-                          format_number(v.speed_mps, "%.4f"));
+    libsumo::Vehicle::add(
+        v.id, route_id, v.type_id, "now", v.lane_index < 0 ? "best" : std::to_string(v.lane_index),
+        format_number(v.lane_position_m, "%.4f"), format_number(v.speed_mps, "%.4f"));
   } catch (const libsumo::TraCIException& e) {
     throw InputError("vehicle " + v.id + ": SUMO cannot insert it: " + e.what());
   }
