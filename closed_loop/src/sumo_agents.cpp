@@ -161,7 +161,7 @@ void SumoAgents::restore(const scenarios::Scene& scene) {
       continue;
     }
     // Parked (or off the lanes on the way into a car park's lot): inserted at rest at its stop,
-    // SUMO parks it again at the first step.
+    // SUMO parks it again at the first step and holds its place in the car park.
     const bool parked = v.parking && (v.parking->parked_at_t0 || v.lane_id.empty());
     scenarios::SumoVehicleInsertion insertion = insertion_of(v, v.track_token, v.remaining_route);
     if (parked) {
@@ -182,7 +182,9 @@ void SumoAgents::restore(const scenarios::Scene& scene) {
                                                    v.parking->parking_area_id});
       }
       if (parked) {
-        if (track != track_of_token_.end()) until_seen_.push_back(track->second);
+        // SUMO reports it on the lane until it has parked again, and then maybe not at all
+        // (off the lanes): the episode keeps it where the log parked it, for good.
+        if (track != track_of_token_.end()) held_.push_back(track->second);
         continue;
       }
       session_->move_to_lane(v.track_token, v.lane_id, v.lane_position_m);
@@ -241,6 +243,7 @@ void SumoAgents::load() {
     const auto it = track_of_token_.find(a.id);
     // The ego, and SUMO actors the log never saw near the ego (no track to record them in).
     if (it == track_of_token_.end()) continue;
+    if (std::find(held_.begin(), held_.end(), it->second) != held_.end()) continue;
     const double heading = conv::heading_from_compass_deg(a.angle_deg);
     const sim::Pose2 centre =
         conv::box_centre_from_front_bumper({a.x, a.y}, heading, log_.objects[it->second].length);
@@ -248,8 +251,7 @@ void SumoAgents::load() {
     current_.push_back({it->second, centre, v.x, v.y});
   }
   const int sample = std::min(scenarios::kCurrentSample + step_, log_.num_samples() - 1);
-  // Parked vehicles and persons enter SUMO at the first step: until then they are where the log
-  // has them at t0.
+  // Persons enter SUMO at the first step: until then they are where the log has them at t0.
   std::erase_if(until_seen_, [&](std::uint32_t t) {
     return std::any_of(current_.begin(), current_.end(),
                        [&](const AgentState& a) { return a.track == t; });

@@ -142,7 +142,7 @@ class SumoAgentsOnMinedScenes : public ::testing::Test {
 TEST_F(SumoAgentsOnMinedScenes, RestoreTheScenesStateAtT0) {
   ASSERT_GE(scenes_->size(), 10u);
   std::size_t compared = 0, exact = 0, within = 0, lights = 0;
-  double worst_m = 0.0;
+  double worst_m = 0.0, worst_after_m = 0.0;
   // Every 4th scene: enough distinct t0s and neighbourhoods.
   for (std::size_t i = 0; i < scenes_->size(); i += 4) {
     const scenarios::Scene& scene = (*scenes_)[i];
@@ -175,6 +175,19 @@ TEST_F(SumoAgentsOnMinedScenes, RestoreTheScenesStateAtT0) {
       EXPECT_EQ(seen[t], log.objects[t].samples[scenarios::kCurrentSample].present)
           << scene.token << " " << log.objects[t].token;
     }
+    // 0.5 s on (the ego standing still), SUMO's objects are still near the log's: SUMO's
+    // driver models were driving them in the log too.
+    for (int k = 0; k < 5; ++k) {
+      agents.step(ego_state_of_sample(log.ego[scenarios::kCurrentSample]));
+    }
+    for (const AgentState& a : agents.current()) {
+      const scenarios::ObjectSample& s =
+          log.objects[a.track].samples[scenarios::kCurrentSample + 5];
+      if (!s.present || !scenarios::is_agent(log.objects[a.track].type)) continue;
+      const double d = std::hypot(a.center_global.x - s.x, a.center_global.y - s.y);
+      worst_after_m = std::max(worst_after_m, d);
+      EXPECT_LT(d, 1.0) << scene.token << " " << log.objects[a.track].token;
+    }
     // Fixed-time lights: SUMO started at t0 shows the log's red/green at t0.
     for (const scenarios::TrafficLightTrack& tl : scene.traffic_lights) {
       const maps::Lane& lane = map().lanes()[*map().find_lane(tl.lane_connector_id)];
@@ -192,8 +205,9 @@ TEST_F(SumoAgentsOnMinedScenes, RestoreTheScenesStateAtT0) {
   EXPECT_GT(compared, 40u);
   EXPECT_GE(static_cast<double>(within), 0.95 * static_cast<double>(compared));
   EXPECT_GT(lights, 0u);
-  std::printf("%zu objects restored, %zu within 5 cm, worst %.3f m; %zu lights\n", compared, exact,
-              worst_m, lights);
+  std::printf(
+      "%zu objects restored, %zu within 5 cm, worst %.3f m (after 0.5 s %.3f m); %zu lights\n",
+      compared, exact, worst_m, worst_after_m, lights);
 }
 
 TEST_F(SumoAgentsOnMinedScenes, StopBehindAStoppedEgoWhereLogAgentsHitIt) {

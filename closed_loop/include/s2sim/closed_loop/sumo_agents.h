@@ -75,8 +75,8 @@ class SumoAgents final : public BackgroundAgents {
   int step_ = 0;
   std::unordered_map<std::string, std::uint32_t> track_of_token_;
   std::vector<std::uint32_t> static_tracks_;
-  std::vector<std::uint32_t> held_;        // not in SUMO: at their t0 pose throughout
-  std::vector<std::uint32_t> until_seen_;  // restored, not yet in SUMO (persons, parked cars)
+  std::vector<std::uint32_t> held_;        // parked: at their t0 pose throughout
+  std::vector<std::uint32_t> until_seen_;  // restored, not yet in SUMO (persons)
   std::vector<UnrestoredObject> unrestored_;
   std::vector<AgentState> current_;
 };
