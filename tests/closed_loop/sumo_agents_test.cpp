@@ -141,13 +141,14 @@ class SumoAgentsOnMinedScenes : public ::testing::Test {
 
 TEST_F(SumoAgentsOnMinedScenes, RestoreTheScenesStateAtT0) {
   ASSERT_GE(scenes_->size(), 10u);
-  std::size_t compared = 0, exact = 0, within = 0, lights = 0;
+  std::size_t scenes = 0, compared = 0, exact = 0, within = 0, lights = 0;
   double worst_m = 0.0, worst_after_m = 0.0;
   // Every 4th scene: enough distinct t0s and neighbourhoods.
   for (std::size_t i = 0; i < scenes_->size(); i += 4) {
     const scenarios::Scene& scene = (*scenes_)[i];
     const scenarios::EpisodeLog log = scenarios::episode_log_of_scene(scene);
     SumoAgents agents(scene, log, map(), *config_);
+    ++scenes;
     // Nothing is lost: what SUMO cannot take as it was is held (a parked car SUMO recorded
     // without its stop) or moved (a pedestrian on a crossing), and reported.
     for (const UnrestoredObject& u : agents.unrestored()) {
@@ -206,8 +207,9 @@ TEST_F(SumoAgentsOnMinedScenes, RestoreTheScenesStateAtT0) {
   EXPECT_GE(static_cast<double>(within), 0.95 * static_cast<double>(compared));
   EXPECT_GT(lights, 0u);
   std::printf(
-      "%zu objects restored, %zu within 5 cm, worst %.3f m (after 0.5 s %.3f m); %zu lights\n",
-      compared, exact, worst_m, worst_after_m, lights);
+      "%zu scenes, %zu objects restored, %zu within 5 cm, worst %.3f m (after 0.5 s %.3f m); %zu "
+      "lights\n",
+      scenes, compared, exact, worst_m, worst_after_m, lights);
 }
 
 TEST_F(SumoAgentsOnMinedScenes, StopBehindAStoppedEgoWhereLogAgentsHitIt) {
