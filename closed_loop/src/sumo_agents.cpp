@@ -90,53 +90,62 @@ SumoAgents::SumoAgents(const scenarios::Scene& scene, const scenarios::EpisodeLo
   std::string tmpl = (std::filesystem::temp_directory_path() / "s2sim-agents-XXXXXX").string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a temporary directory");
   directory_ = tmpl;
-  const std::string routes = directory_ + "/routes.rou.xml";
-  {
-    std::ofstream out(routes);
-    out << config.routes_xml;
-    if (!out) throw std::runtime_error(routes + ": cannot write the route file");
-  }
-  const double t0_s = static_cast<double>(t0_step_) * scenarios::kStepLength_s;
-  scenarios::SumoSessionOptions options;
-  options.net_file = config.net_file;
-  options.route_files = {routes};
-  options.additional_files = config.additional_files;
-  options.seed = config.seed;
-  options.begin_s = t0_s;
-  options.end_s = t0_s + log.horizon_s() + 10.0;
-  options.lateral_resolution_m = config.lateral_resolution_m;
-  options.description = "the log " + scene.log_name + " of scene " + scene.token;
-  session_ = std::make_unique<scenarios::SumoSession>(options);
-  for (const std::string& lane : config.closed_lanes) session_->close_lane(lane);
-  for (const scenarios::PedestrianWalk& walk : config.walks) {
-    if (walk.depart_s > t0_s) {
-      session_->add_walk(walk.id, walk.from_edge, walk.to_edge, walk.depart_s);
-    }
-  }
-
-  for (std::size_t i = 0; i < log.objects.size(); ++i) {
-    track_of_token_.emplace(log.objects[i].token, static_cast<std::uint32_t>(i));
-    if (!scenarios::is_agent(log.objects[i].type)) {
-      static_tracks_.push_back(static_cast<std::uint32_t>(i));
-    }
-  }
-  restore(scene);
-
-  const scenarios::VehicleAtT0& ego = scene.ego_at_t0;
-  // 1 km past the log's route: further than any policy drives in an episode.
-  constexpr double kRouteExtension_m = 1000.0;
+  // SUMO reads the route file as the simulation goes (200 s ahead): it lives as long as the
+  // session, and goes with it when the start fails.
   try {
-    session_->add_vehicle(
-        insertion_of(ego, kSumoEgoId, extended_route(map, ego.remaining_route, kRouteExtension_m)));
-  } catch (const InputError& e) {
-    throw InputError("scene " + scene.token +
-                     ": the ego cannot be injected into SUMO: " + e.what());
+    const std::string routes = directory_ + "/routes.rou.xml";
+    {
+      std::ofstream out(routes);
+      out << config.routes_xml;
+      if (!out) throw std::runtime_error(routes + ": cannot write the route file");
+    }
+    const double t0_s = static_cast<double>(t0_step_) * scenarios::kStepLength_s;
+    scenarios::SumoSessionOptions options;
+    options.net_file = config.net_file;
+    options.route_files = {routes};
+    options.additional_files = config.additional_files;
+    options.seed = config.seed;
+    options.begin_s = t0_s;
+    options.end_s = t0_s + log.horizon_s() + 10.0;
+    options.lateral_resolution_m = config.lateral_resolution_m;
+    options.description = "the log " + scene.log_name + " of scene " + scene.token;
+    session_ = std::make_unique<scenarios::SumoSession>(options);
+    for (const std::string& lane : config.closed_lanes) session_->close_lane(lane);
+    for (const scenarios::PedestrianWalk& walk : config.walks) {
+      if (walk.depart_s > t0_s) {
+        session_->add_walk(walk.id, walk.from_edge, walk.to_edge, walk.depart_s);
+      }
+    }
+
+    for (std::size_t i = 0; i < log.objects.size(); ++i) {
+      track_of_token_.emplace(log.objects[i].token, static_cast<std::uint32_t>(i));
+      if (!scenarios::is_agent(log.objects[i].type)) {
+        static_tracks_.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    restore(scene);
+
+    const scenarios::VehicleAtT0& ego = scene.ego_at_t0;
+    // 1 km past the log's route: further than any policy drives in an episode.
+    constexpr double kRouteExtension_m = 1000.0;
+    try {
+      session_->add_vehicle(insertion_of(
+          ego, kSumoEgoId, extended_route(map, ego.remaining_route, kRouteExtension_m)));
+    } catch (const InputError& e) {
+      throw InputError("scene " + scene.token +
+                       ": the ego cannot be injected into SUMO: " + e.what());
+    }
+    session_->set_speed_mode(kSumoEgoId, scenarios::kSpeedModeNoChecks);
+    session_->set_lane_change_mode(kSumoEgoId, scenarios::kLaneChangeModeNone);
+    place_ego(ego_state_of_sample(log.ego.at(scenarios::kCurrentSample)));
+    session_->read_state_now();
+    load();
+  } catch (...) {
+    session_.reset();
+    std::error_code ec;
+    std::filesystem::remove_all(directory_, ec);
+    throw;
   }
-  session_->set_speed_mode(kSumoEgoId, scenarios::kSpeedModeNoChecks);
-  session_->set_lane_change_mode(kSumoEgoId, scenarios::kLaneChangeModeNone);
-  place_ego(ego_state_of_sample(log.ego.at(scenarios::kCurrentSample)));
-  session_->read_state_now();
-  load();
 }
 
 SumoAgents::~SumoAgents() {

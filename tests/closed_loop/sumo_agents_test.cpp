@@ -2,6 +2,7 @@
 // injected ego (docs/closed_loop.md, "sumo agents").
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <s2sim/closed_loop/episode_view.h>
 #include <s2sim/closed_loop/sumo_agents.h>
 #include <s2sim/scoring/scene_preparation.h>
+#include <s2sim/sim/input_error.h>
 
 #include "../support/mined_log.h"
 #include "episode_scenes.h"
@@ -107,6 +109,34 @@ TEST(SumoAgents, ReportObjectsSumoCannotRestore) {
   ASSERT_EQ(r.episode.unrestored_objects.size(), 1u);
   EXPECT_EQ(find_agent(r.episode, 10, "beyond"), nullptr);
   EXPECT_NE(find_agent(r.episode, 10, "follower"), nullptr);
+}
+
+TEST(SumoAgents, OwnTheProcesssSumoWhileTheyLive) {
+  const test::TestEpisode e = rear_end_episode();
+  {
+    SumoAgents agents(e.scene, e.log, test::straight_map(), straight_config());
+    scenarios::SumoSessionOptions other;
+    other.net_file = straight_config().net_file;
+    EXPECT_THROW(scenarios::SumoSession{other}, std::logic_error);
+  }
+  // Gone with the agents: the next episode starts its own.
+  SumoAgents next(e.scene, e.log, test::straight_map(), straight_config());
+  EXPECT_EQ(next.current().size(), 1u);
+}
+
+TEST(SumoAgents, NameTheSceneWhenTheEgoCannotBeInjected) {
+  test::TestEpisode e = rear_end_episode();
+  e.scene.ego_at_t0.sumo_type = "no_such_type";
+  try {
+    SumoAgents agents(e.scene, e.log, test::straight_map(), straight_config());
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("scene 00112233445566aa: the ego cannot be injected into SUMO: "
+                           "vehicle s2sim-ego: SUMO cannot insert it"),
+              std::string::npos)
+        << message;
+  }
 }
 
 TEST(SumoAgents, RouteExtendsPastTheLogsEnd) {
