@@ -15,7 +15,6 @@ add_executable(s2sim
   scenes_command.cpp
   simulate_command.cpp
   option_checks.cpp
-  split_store.cpp
   standard_output.cpp)
 target_link_libraries(s2sim PRIVATE s2sim_sim s2sim_maps s2sim_scenarios s2sim_scoring s2sim_sensors s2sim_policy s2sim_eval s2sim_replay CLI11::CLI11 nlohmann_json::nlohmann_json)
 s2sim_warnings(s2sim)

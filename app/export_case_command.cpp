@@ -7,6 +7,7 @@
 #include <string>
 
 #include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/scoring/score_columns.h>
@@ -16,7 +17,6 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
-#include "split_store.h"
 #include "standard_output.h"
 
 namespace s2sim::app {
@@ -32,18 +32,14 @@ struct ExportCaseOptions {
 };
 
 void export_case(const ExportCaseOptions& o) {
-  const auto mode = scoring::parse_scoring_mode(o.scorer);
-  if (!mode) {
-    throw InputError("--scorer: unknown scorer '" + o.scorer +
-                     "' (navsim-v1, navsim-v2, navsim-v2-scorer-only)");
-  }
-  const std::string store_path = split_store_path(o.split, o.data_dir);
+  const scoring::ScoringMode mode = scoring::scoring_mode_option(o.scorer);
+  const std::string store_path = scenarios::split_store_path(o.split, o.data_dir);
   sim::refuse_output_over_input("--output", o.output, "split store", store_path);
   sim::refuse_output_over_input("--output", o.output, "--trajectory", o.trajectory);
   const scenarios::SceneStore store = scenarios::SceneStore::open(store_path);
   const scenarios::Scene scene = store.load(o.token);
   scoring::SceneMaps maps;
-  const scoring::ScorerVersion version = scoring::scorer_version(*mode);
+  const scoring::ScorerVersion version = scoring::scorer_version(mode);
   const scoring::PreparedScene prepared =
       scoring::prepare_scene(scene, maps.get(scene.map_name), version);
   const scoring::RelativeTrajectory trajectory = o.trajectory.empty()

@@ -3,9 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <string_view>
-
-#include <s2sim/sim/input_error.h>
 
 namespace s2sim::app {
 namespace {
@@ -85,30 +82,6 @@ CLI::Validator printable_text() {
         return "";
       },
       "PRINTABLE", "printable_text");
-}
-
-ParsedSampling parse_trajectory_sampling(const std::string& text, int max_poses,
-                                         const std::string& why_max) {
-  const std::string option = "--trajectory-sampling " + text;
-  const auto x = text.find('x');
-  const std::string_view s(text);
-  int poses = 0;
-  double interval = 0.0;
-  bool ok = x != std::string::npos && x > 0;
-  if (ok) {
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + x, poses);
-    ok = ec == std::errc() && end == s.data() + x &&
-         parse_double(std::string(s.substr(x + 1)), interval);
-  }
-  if (!ok) throw InputError(option + ": expected POSESxINTERVAL such as 8x0.5");
-  if (poses < 1 || poses > max_poses) {
-    throw InputError(option + ": " + std::to_string(poses) + " poses, expected 1.." +
-                     std::to_string(max_poses) + " (" + why_max + ")");
-  }
-  if (!std::isfinite(interval) || interval < 0.001 || interval > 60.0) {
-    throw InputError(option + ": the interval must be between 0.001 and 60 seconds");
-  }
-  return {poses, interval};
 }
 
 }  // namespace s2sim::app

@@ -23,14 +23,4 @@ CLI::Validator unsigned_64();
 // of the manifest or the policy's own config).
 CLI::Validator printable_text();
 
-// The trajectory sampling POSESxINTERVAL of `eval`: poses in [1, max_poses], the interval a
-// finite number of seconds in [0.001, 60]; throws s2sim::InputError naming the option and the
-// limit otherwise.
-struct ParsedSampling {
-  int num_poses = 0;
-  double interval_s = 0.0;
-};
-ParsedSampling parse_trajectory_sampling(const std::string& text, int max_poses,
-                                         const std::string& why_max);
-
 }  // namespace s2sim::app

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/scoring/trajectory_file.h>
 #include <s2sim/sensors/contact_sheet.h>
@@ -23,7 +24,6 @@
 #include <s2sim/sim/json_input.h>
 
 #include "commands.h"
-#include "split_store.h"
 
 namespace s2sim::app {
 namespace {
@@ -164,7 +164,7 @@ void render(const RenderArgs& a) {
   const std::optional<scoring::RelativeTrajectory> overlay = overlay_of(a);
 
   const scenarios::SceneStore store =
-      scenarios::SceneStore::open(split_store_path(a.split, a.data_dir));
+      scenarios::SceneStore::open(scenarios::split_store_path(a.split, a.data_dir));
   const scenarios::Scene scene = store.load(a.token);
   scoring::SceneMaps maps;
   const maps::Map& map = maps.get(scene.map_name);

@@ -22,13 +22,13 @@
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/scenarios/split_definition.h>
 #include <s2sim/scenarios/split_generation.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/scene_difficulty.h>
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
 #include "option_checks.h"
-#include "split_store.h"
 #include "standard_output.h"
 
 namespace s2sim::app {
@@ -43,7 +43,7 @@ struct StoreArgs {
 };
 
 std::string store_path(const StoreArgs& a) {
-  return split_store_path(a.split, a.data_dir);
+  return scenarios::split_store_path(a.split, a.data_dir);
 }
 
 void add_store_options(CLI::App* cmd, StoreArgs& a) {

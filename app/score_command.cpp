@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/explanation.h>
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/scoring/scene_preparation.h>
@@ -28,7 +29,6 @@
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
-#include "split_store.h"
 #include "standard_output.h"
 
 namespace s2sim::app {
@@ -54,12 +54,6 @@ ScorerVersion scorer_version_of(Mode mode) {
 ModeInfo mode_info(Mode mode) {
   return {scoring::scoring_mode_name(mode), scoring::scorer_version(mode),
           scoring::score_columns(mode)};
-}
-
-Mode parse_mode(const std::string& name) {
-  if (const auto mode = scoring::parse_scoring_mode(name)) return *mode;
-  throw InputError("--scorer: unknown scorer '" + name +
-                   "' (navsim-v1, navsim-v2, navsim-v2-scorer-only)");
 }
 
 double value_of(const SubScores& s, std::string_view key) {
@@ -240,7 +234,7 @@ void write_output(const ScoreOptions& options, const nlohmann::ordered_json& out
 void score_stored_scene(const ScoreOptions& options, Mode mode) {
   if (options.token.empty()) throw InputError("score: --split needs --token TOKEN");
   const scenarios::SceneStore store =
-      scenarios::SceneStore::open(split_store_path(options.split, options.data_dir));
+      scenarios::SceneStore::open(scenarios::split_store_path(options.split, options.data_dir));
   const scenarios::Scene scene = store.load(options.token);
   scoring::SceneMaps maps;
   const ScorerVersion version = scorer_version_of(mode);
@@ -256,12 +250,12 @@ void score_stored_scene(const ScoreOptions& options, Mode mode) {
 }
 
 void run_score(const ScoreOptions& options) {
-  const Mode mode = parse_mode(options.scorer);
+  const Mode mode = scoring::scoring_mode_option(options.scorer);
   sim::refuse_output_over_input("--output", options.output, "--case", options.case_path);
   sim::refuse_output_over_input("--output", options.output, "--trajectory", options.trajectory);
   if (!options.split.empty()) {
     sim::refuse_output_over_input("--output", options.output, "--split",
-                                  split_store_path(options.split, options.data_dir));
+                                  scenarios::split_store_path(options.split, options.data_dir));
   }
   if (!options.split.empty()) {
     if (!options.case_path.empty()) throw InputError("score: give --case or --split, not both");

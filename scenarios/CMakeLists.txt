@@ -15,6 +15,7 @@ s2sim_library(scenarios
     src/sumo_conversion.cpp
     src/sumo_session.cpp
     src/split_definition.cpp
+    src/split_store.cpp
     src/split_generation.cpp
     src/traffic_run.cpp
   PUBLIC_DEPS s2sim_maps s2sim_sim

@@ -1,6 +1,9 @@
 #include "s2sim/scoring/score_columns.h"
 
 #include <array>
+#include <string>
+
+#include <s2sim/sim/input_error.h>
 
 namespace s2sim::scoring {
 namespace {
@@ -46,6 +49,12 @@ std::optional<ScoringMode> parse_scoring_mode(std::string_view name) {
     if (kModeNames[i] == name) return static_cast<ScoringMode>(i);
   }
   return std::nullopt;
+}
+
+ScoringMode scoring_mode_option(std::string_view name) {
+  if (const auto mode = parse_scoring_mode(name)) return *mode;
+  throw InputError("--scorer: unknown scorer '" + std::string(name) +
+                   "' (navsim-v1, navsim-v2, navsim-v2-scorer-only)");
 }
 
 ScorerVersion scorer_version(ScoringMode mode) {

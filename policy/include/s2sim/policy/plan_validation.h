@@ -17,4 +17,11 @@ struct TrajectorySampling {
 // or a non-finite value (the message names the pose and the field).
 std::optional<std::string> plan_problem(const Plan& plan, const TrajectorySampling& expected);
 
+// The value of `--trajectory-sampling POSESxINTERVAL` for the policy `policy_spec` (a built-in,
+// plugin or remote spec): at most as many poses as that policy can hand back (more would make
+// every scene invalid), the interval a finite number of seconds in [0.001, 60]. Throws
+// InputError naming the option and the limit.
+TrajectorySampling trajectory_sampling_option(const std::string& text,
+                                              const std::string& policy_spec);
+
 }  // namespace s2sim::policy

@@ -18,6 +18,8 @@ enum class ScoringMode : std::uint8_t {
 // "navsim-v1", "navsim-v2", "navsim-v2-scorer-only".
 std::string_view scoring_mode_name(ScoringMode mode);
 std::optional<ScoringMode> parse_scoring_mode(std::string_view name);
+// The value of a `--scorer NAME` option; throws InputError naming the option and the known names.
+ScoringMode scoring_mode_option(std::string_view name);
 ScorerVersion scorer_version(ScoringMode mode);
 
 // NAVSIM's metric column names for the mode, in its CSV order (token and valid excluded):

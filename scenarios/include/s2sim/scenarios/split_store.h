@@ -2,7 +2,7 @@
 
 #include <string>
 
-namespace s2sim::app {
+namespace s2sim::scenarios {
 
 // A SPLIT argument: a store file (*.sqlite), a split definition (*.yaml: its store in the data
 // directory) or a split name -> the store file. `data_dir` empty: scenarios/data in the tree.
@@ -13,4 +13,4 @@ std::string split_store_path(const std::string& split, const std::string& data_d
 // empty otherwise. Such a store still evaluates, but not on the scenes the definition now makes.
 std::string outdated_store_warning(const std::string& split, const std::string& store_path);
 
-}  // namespace s2sim::app
+}  // namespace s2sim::scenarios

@@ -1,4 +1,4 @@
-#include "split_store.h"
+#include "s2sim/scenarios/split_store.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include <s2sim/scenarios/split_definition.h>
 #include <s2sim/sim/input_error.h>
 
-namespace s2sim::app {
+namespace s2sim::scenarios {
 
 std::string split_store_path(const std::string& split, const std::string& data_dir) {
   if (split.ends_with(".sqlite")) return split;
@@ -15,7 +15,7 @@ std::string split_store_path(const std::string& split, const std::string& data_d
   if (name.find('/') != std::string::npos) {
     throw InputError(split + ": not a split name, .sqlite store or .yaml definition");
   }
-  const std::string store = scenarios::default_store_file(name, data_dir);
+  const std::string store = default_store_file(name, data_dir);
   // A folder that cannot be searched (permissions, a link loop) would otherwise surface as a raw
   // std::filesystem_error from whatever looks at the store first.
   std::error_code ec;
@@ -32,10 +32,10 @@ std::string outdated_store_warning(const std::string& split, const std::string& 
   if (split.ends_with(".sqlite")) return "";
   std::error_code ec;
   if (!std::filesystem::exists(store_path, ec)) return "";
-  const std::string yaml = scenarios::split_definition_file(split);
+  const std::string yaml = split_definition_file(split);
   if (!std::filesystem::exists(yaml, ec)) return "";
-  const std::string wanted = scenarios::load_split_definition(yaml).definition_hash;
-  const std::string stored = scenarios::SceneStore::open(store_path).metadata().definition_hash;
+  const std::string wanted = load_split_definition(yaml).definition_hash;
+  const std::string stored = SceneStore::open(store_path).metadata().definition_hash;
   if (stored.empty() || stored == wanted) return "";
   return "warning: " + store_path + " was generated from another version of " + yaml +
          " (definition hash " + stored.substr(0, 16) + ", now " + wanted.substr(0, 16) +
@@ -44,4 +44,4 @@ std::string outdated_store_warning(const std::string& split, const std::string& 
          split + " --force`";
 }
 
-}  // namespace s2sim::app
+}  // namespace s2sim::scenarios
