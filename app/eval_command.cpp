@@ -11,17 +11,16 @@
 #include <string>
 #include <vector>
 
+#include <s2sim/eval/open_loop.h>
 #include <s2sim/eval/run_folder.h>
-#include <s2sim/policy/evaluation.h>
-#include <s2sim/policy/plugin_policy.h>
-#include <s2sim/policy/remote_protocol.h>
+#include <s2sim/policy/plan_validation.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/score_columns.h>
 #include <s2sim/sim/input_error.h>
 
 #include "commands.h"
 #include "mpi_eval.h"
 #include "option_checks.h"
-#include "split_store.h"
 
 namespace s2sim::app {
 namespace {
@@ -58,37 +57,6 @@ struct EvalArgs {
   bool mpi = false;
 };
 
-scoring::ScoringMode parse_mode(const std::string& name, bool allow_scorer_only) {
-  const auto mode = scoring::parse_scoring_mode(name);
-  if (!mode || (!allow_scorer_only && *mode == scoring::ScoringMode::kNavsimV2ScorerOnly)) {
-    throw InputError("--scorer: unknown scorer '" + name + "' (navsim-v1, navsim-v2" +
-                     (allow_scorer_only ? ", navsim-v2-scorer-only)" : ")"));
-  }
-  return *mode;
-}
-
-policy::ProgressDisplay parse_progress(const std::string& s) {
-  if (s == "auto") return policy::ProgressDisplay::kAuto;
-  if (s == "bar") return policy::ProgressDisplay::kBar;
-  if (s == "lines") return policy::ProgressDisplay::kLines;
-  if (s == "none") return policy::ProgressDisplay::kNone;
-  throw InputError("--progress: expected auto, bar, lines or none, got '" + s + "'");
-}
-
-// More poses than the policy can hand back would make every scene invalid.
-policy::TrajectorySampling parse_sampling(const std::string& s, const std::string& policy) {
-  const bool remote = policy.rfind("remote", 0) == 0;
-  const ParsedSampling p =
-      remote ? parse_trajectory_sampling(s, policy::remote::kMaxPoses,
-                                         "the remote-policy protocol carries at most " +
-                                             std::to_string(policy::remote::kMaxPoses) + " poses")
-             : parse_trajectory_sampling(s, policy::kPluginTrajectoryCapacity,
-                                         "a policy's trajectory buffer holds " +
-                                             std::to_string(policy::kPluginTrajectoryCapacity) +
-                                             " poses");
-  return {p.num_poses, p.interval_s};
-}
-
 std::vector<std::string> split_tokens(const std::string& list) {
   std::vector<std::string> tokens;
   std::stringstream in(list);
@@ -119,15 +87,15 @@ std::string default_run_dir(const EvalArgs& a) {
 }
 
 void run_eval(const EvalArgs& a) {
-  policy::EvaluationOptions o;
-  o.store_path = split_store_path(a.split, a.data_dir);
-  if (const std::string w = outdated_store_warning(a.split, o.store_path); !w.empty()) {
+  eval::EvaluationOptions o;
+  o.store_path = scenarios::split_store_path(a.split, a.data_dir);
+  if (const std::string w = scenarios::outdated_store_warning(a.split, o.store_path); !w.empty()) {
     std::fprintf(stderr, "s2sim: %s\n", w.c_str());
   }
   o.split_label = a.split;
   o.policy = a.policy;
   o.policy_config = a.policy_config;
-  o.mode = parse_mode(a.scorer, /*allow_scorer_only=*/true);
+  o.mode = scoring::scoring_mode_option(a.scorer);
   o.jobs = a.jobs;
   if (a.resume && a.out.empty()) throw InputError("--resume needs --out RUN_FOLDER");
   o.run_dir = a.out.empty() && !a.out_given ? default_run_dir(a) : a.out;
@@ -135,9 +103,9 @@ void run_eval(const EvalArgs& a) {
   o.tokens = split_tokens(a.scenes);
   o.limit = a.limit;
   o.plan_timeout_s = a.plan_timeout_s;
-  o.sampling = parse_sampling(a.sampling, a.policy);
+  o.sampling = policy::trajectory_sampling_option(a.sampling, a.policy);
   o.seed = a.seed;
-  o.progress = parse_progress(a.progress);
+  o.progress = eval::progress_display_option(a.progress);
   o.rig = a.rig;
   o.distortion = a.distortion;
   o.policy_server = a.policy_server;
@@ -146,7 +114,7 @@ void run_eval(const EvalArgs& a) {
   o.batch_wait_ms = a.batch_wait_ms;
   o.server_start_timeout_s = a.server_start_timeout_s;
   o.allow_non_loopback = a.allow_remote;
-  if (!a.shard.empty()) o.shard = policy::parse_shard(a.shard);
+  if (!a.shard.empty()) o.shard = eval::parse_shard(a.shard);
   if (a.mpi) {
     if (!a.shard.empty()) {
       throw InputError(
@@ -156,7 +124,7 @@ void run_eval(const EvalArgs& a) {
     run_mpi_eval(o);
     return;
   }
-  const policy::EvaluationResult r = policy::run_evaluation(o);
+  const eval::EvaluationResult r = eval::run_evaluation(o);
   std::cout << r.table << "run folder: " << o.run_dir << "\n";
   const std::size_t invalid = r.summary["invalid"].get<std::size_t>();
   if (invalid > 0) {
@@ -275,11 +243,11 @@ void add_eval_command(CLI::App& app) {
                       "(same scores, less planning)");
   rescore->callback([r] {
     const auto& [run, scorer, out, jobs, progress, reference_cache] = *r;
-    const scoring::ScoringMode mode = parse_mode(scorer, /*allow_scorer_only=*/true);
+    const scoring::ScoringMode mode = scoring::scoring_mode_option(scorer);
     const std::string out_dir = out.empty() ? run + "/rescore-" + scorer : out;
     check_rescore(run, out_dir);
-    const policy::EvaluationResult result =
-        policy::rescore_run(run, mode, out_dir, jobs, parse_progress(progress), reference_cache);
+    const eval::EvaluationResult result = eval::rescore_run(
+        run, mode, out_dir, jobs, eval::progress_display_option(progress), reference_cache);
     std::cout << result.table << "written to: " << out_dir << "\n";
   });
 }

@@ -24,7 +24,7 @@ void add_merge_command(CLI::App& app) {
   cmd->add_option("parts", a->parts, "Part folders, one per shard, in any order")->required();
   cmd->add_option("--out,-o", a->out, "The merged run folder")->required();
   cmd->callback([a] {
-    const policy::EvaluationResult r = eval::merge_run_parts(a->parts, a->out);
+    const eval::EvaluationResult r = eval::merge_run_parts(a->parts, a->out);
     std::cout << r.table << "merged " << a->parts.size() << " parts into run folder: " << a->out
               << "\n";
   });

@@ -36,7 +36,7 @@ bool mpi_available() {
   return true;
 }
 
-void run_mpi_eval(policy::EvaluationOptions o) {
+void run_mpi_eval(eval::EvaluationOptions o) {
   MpiSession session;
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -46,15 +46,15 @@ void run_mpi_eval(policy::EvaluationOptions o) {
   o.shard = {static_cast<std::size_t>(rank), static_cast<std::size_t>(size)};
   o.run_dir = (std::filesystem::path(out) / "parts" / std::to_string(rank)).string();
   // One progress display is readable; N interleaved ones are not.
-  if (rank > 0 && o.progress == policy::ProgressDisplay::kAuto) {
-    o.progress = policy::ProgressDisplay::kNone;
+  if (rank > 0 && o.progress == eval::ProgressDisplay::kAuto) {
+    o.progress = eval::ProgressDisplay::kNone;
   }
 
   // Every rank reaches the reduction, also after an error, so none waits forever for another.
   int status = 0;
   std::string message;
   try {
-    policy::run_evaluation(o);
+    eval::run_evaluation(o);
   } catch (const InputError& e) {
     status = 2;
     message = e.what();
@@ -76,7 +76,7 @@ void run_mpi_eval(policy::EvaluationOptions o) {
   for (int r = 0; r < size; ++r) {
     parts.push_back((std::filesystem::path(out) / "parts" / std::to_string(r)).string());
   }
-  const policy::EvaluationResult result = eval::merge_run_parts(parts, out);
+  const eval::EvaluationResult result = eval::merge_run_parts(parts, out);
   std::cout << result.table << "run folder: " << out << " (merged from " << size << " MPI ranks)\n";
   const std::size_t invalid = result.summary["invalid"].get<std::size_t>();
   if (invalid > 0) {

@@ -10,7 +10,7 @@ bool mpi_available() {
   return false;
 }
 
-void run_mpi_eval(policy::EvaluationOptions) {
+void run_mpi_eval(eval::EvaluationOptions) {
   throw InputError(
       "--mpi: this s2sim was built without MPI (install libopenmpi-dev and configure with "
       "-DS2SIM_WITH_MPI=ON); --shard I/N and s2sim merge work without it");

@@ -5,22 +5,16 @@ s2sim_library(policy
     src/builtin_idm_lane_follow.cpp
     src/builtin_pdm_closed.cpp
     src/builtin_policies.cpp
-    src/evaluation.cpp
     src/guarded_policy.cpp
     src/observation_builder.cpp
     src/plan_validation.cpp
+    src/trajectory_sampling_option.cpp
     src/python_float.cpp
-    src/score_table.cpp
-    src/shard.cpp
     src/policy_config.cpp
     src/plugin_policy.cpp
-    src/progress_meter.cpp
-    src/scene_result_json.cpp
     src/remote_protocol.cpp
     src/frame_socket.cpp
     src/remote_policy.cpp
-    src/run_folder_safety.cpp
-    src/unexpected_exit_guard.cpp
     src/policy_host.cpp
   PUBLIC_DEPS s2sim_scoring s2sim_sensors s2sim_scenarios s2sim_maps
   PRIVATE_DEPS ${CMAKE_DL_LIBS} Threads::Threads TBB::tbb spdlog::spdlog)

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <s2sim/eval/run_folder.h>
-#include <s2sim/policy/shard.h>
+#include <s2sim/eval/shard.h>
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/scoring/aggregation.h>
 #include <s2sim/sim/atomic_file.h>
@@ -69,7 +69,7 @@ struct Part {
   std::string dir;
   ordered_json manifest;  // as written, "run" and "shard" included
   ordered_json identity;  // without "run" and "shard"
-  policy::Shard shard;
+  Shard shard;
   std::size_t scenes = 0;
 };
 
@@ -98,7 +98,7 @@ Part read_part(const std::string& dir) {
   p.identity.erase("run");
   p.identity.erase("shard");
   if (!fs::exists(fs::path(dir) / "summary.json")) {
-    throw InputError(dir + ": shard " + policy::shard_name(p.shard) +
+    throw InputError(dir + ": shard " + shard_name(p.shard) +
                      " is unfinished (no summary.json); finish it with its s2sim eval command "
                      "and --resume");
   }
@@ -118,14 +118,14 @@ std::vector<Part> read_parts(const std::vector<std::string>& dirs) {
       throw InputError(p.dir + ": not a part of the same run as " + first.dir + ": " + diff);
     }
     if (p.shard.count != first.shard.count) {
-      throw InputError(p.dir + ": shard " + policy::shard_name(p.shard) + ", but " + first.dir +
-                       " is shard " + policy::shard_name(first.shard) +
+      throw InputError(p.dir + ": shard " + shard_name(p.shard) + ", but " + first.dir +
+                       " is shard " + shard_name(first.shard) +
                        " (parts of one run have the same N)");
     }
     const auto [it, added] = by_index.emplace(p.shard.index, &p);
     if (!added) {
-      throw InputError(p.dir + ": shard " + policy::shard_name(p.shard) + " is also " +
-                       it->second->dir + " (each shard once)");
+      throw InputError(p.dir + ": shard " + shard_name(p.shard) + " is also " + it->second->dir +
+                       " (each shard once)");
     }
   }
   std::string missing;
@@ -179,7 +179,7 @@ void set_column(scoring::SubScores& s, std::string_view column, double value) {
 // What a finished part adds to the merged run: its scenes (scores, trajectories, reasons) and
 // its timing.
 struct PartResults {
-  std::map<std::string, policy::SceneResult> scenes;
+  std::map<std::string, SceneResult> scenes;
   double wall_s = 0.0;
   std::size_t resumed = 0;
   int jobs = 0;
@@ -210,7 +210,7 @@ PartResults read_part_results(const Part& part) {
   const double plan_s =
       1e-3 * ji::finite_number(ji::field(timing, "mean_plan_ms", tw), tw + ".mean_plan_ms");
   for (const RunRow& row : run.rows) {
-    policy::SceneResult r;
+    SceneResult r;
     r.token = row.token;
     r.valid = row.valid;
     for (std::size_t c = 0; c < run.columns.size(); ++c) {
@@ -241,8 +241,8 @@ void check_out_dir(const fs::path& out, const ordered_json& identity,
   const fs::path out_abs = fs::weakly_canonical(fs::absolute(out));
   for (const Part& p : parts) {
     if (fs::weakly_canonical(fs::absolute(p.dir)) == out_abs) {
-      throw InputError(out.string() + ": is the part folder of shard " +
-                       policy::shard_name(p.shard) + "; merge into another --out");
+      throw InputError(out.string() + ": is the part folder of shard " + shard_name(p.shard) +
+                       "; merge into another --out");
     }
   }
   if (!fs::exists(out)) return;
@@ -278,8 +278,8 @@ void copy_aux(const Part& part, const fs::path& out) {
 
 }  // namespace
 
-policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_dirs,
-                                         const std::string& out_dir) {
+EvaluationResult merge_run_parts(const std::vector<std::string>& part_dirs,
+                                 const std::string& out_dir) {
   const std::vector<Part> parts = read_parts(part_dirs);
   const Part& first = parts.front();
   const std::string first_manifest = (fs::path(first.dir) / "manifest.json").string();
@@ -295,12 +295,12 @@ policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_di
                      store.metadata().split_hash + ", the parts have " + split_hash + ")");
   }
   const std::vector<scenarios::SceneSummary> scenes = selected_scenes(store, split, first_manifest);
-  const std::vector<std::size_t> shard_of = policy::shard_assignment(scenes, first.shard.count);
+  const std::vector<std::size_t> shard_of = shard_assignment(scenes, first.shard.count);
 
   std::vector<PartResults> results;
   for (const Part& p : parts) results.push_back(read_part_results(p));
 
-  policy::EvaluationResult merged;
+  EvaluationResult merged;
   merged.scenes.reserve(scenes.size());
   std::vector<std::size_t> taken(parts.size(), 0);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
@@ -308,11 +308,10 @@ policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_di
     PartResults& from = results[shard_of[i]];
     const auto it = from.scenes.find(s.token);
     if (it == from.scenes.end()) {
-      throw InputError(parts[shard_of[i]].dir + ": shard " +
-                       policy::shard_name(parts[shard_of[i]].shard) + " has no scene " + s.token +
-                       ", which " + store_path + " assigns to it");
+      throw InputError(parts[shard_of[i]].dir + ": shard " + shard_name(parts[shard_of[i]].shard) +
+                       " has no scene " + s.token + ", which " + store_path + " assigns to it");
     }
-    policy::SceneResult r = std::move(it->second);
+    SceneResult r = std::move(it->second);
     r.log_name = s.log_name;
     r.ego_vehicle_id = s.ego_vehicle_id;
     r.map_name = s.map_name;
@@ -324,7 +323,7 @@ policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_di
   for (std::size_t k = 0; k < parts.size(); ++k) {
     if (taken[k] != results[k].scenes.size()) {
       throw InputError(parts[k].dir + ": holds scenes that are not shard " +
-                       policy::shard_name(parts[k].shard) + " of " + store_path);
+                       shard_name(parts[k].shard) + " of " + store_path);
     }
     merged.resumed += results[k].resumed;
     // The parts ran side by side: the merged run took as long as its slowest part.
@@ -357,8 +356,8 @@ policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_di
   const auto mode = scoring::parse_scoring_mode(
       first.identity.value("scorer", ordered_json::object()).value("mode", std::string()));
   if (!mode) throw InputError(first_manifest + ".scorer.mode: unknown scorer");
-  policy::write_run_results(out.string(), label, policy_json.value("name", std::string()), *mode,
-                            results.front().jobs, merged);
+  write_run_results(out.string(), label, policy_json.value("name", std::string()), *mode,
+                    results.front().jobs, merged);
   return merged;
 }
 

@@ -23,13 +23,11 @@ target_link_libraries(example_constant_velocity_v1 PRIVATE m)
 s2sim_test(test_policy
   SOURCES
     builtin_policies_test.cpp
-    evaluation_test.cpp
     guarded_policy_test.cpp
     guarded_policy_threads_test.cpp
     idm_lane_follow_test.cpp
     plugin_loading_test.cpp
     python_float_test.cpp
-    score_table_test.cpp
   LIBS s2sim_policy)
 add_dependencies(test_policy example_constant_velocity missing_symbol bad_abi_version
   bad_struct_size misbehaving sensor_probe example_constant_velocity_v1)
@@ -70,9 +68,3 @@ s2sim_test_plugin(crashing_policy SOURCES remote/crashing_plugin.c)
 if(TARGET test_policy_remote)
   add_dependencies(test_policy_remote crashing_policy)
 endif()
-
-# Which scenes each shard of a sharded run gets (policy/shard.h).
-s2sim_test(test_policy_shard
-  SOURCES
-    shard_test.cpp
-  LIBS s2sim_policy)

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include <s2sim/policy/evaluation.h>
+#include <s2sim/eval/open_loop.h>
 
 namespace s2sim::eval {
 
@@ -15,7 +15,7 @@ namespace s2sim::eval {
 // Throws InputError naming the part folder for a part of another run (any manifest field but the
 // shard and "run" differs), a repeated, missing or foreign shard, an unfinished part, or an
 // `out_dir` that holds something other than this run.
-policy::EvaluationResult merge_run_parts(const std::vector<std::string>& part_dirs,
-                                         const std::string& out_dir);
+EvaluationResult merge_run_parts(const std::vector<std::string>& part_dirs,
+                                 const std::string& out_dir);
 
 }  // namespace s2sim::eval

@@ -7,7 +7,7 @@
 #include <s2sim/scoring/aggregation.h>
 #include <s2sim/scoring/score_columns.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
 // One row of a run's score table: a scene and its scores (absent when the scene is invalid).
 struct ScoreRow {
@@ -31,4 +31,4 @@ std::string score_table_csv(scoring::ScoringMode mode, const std::vector<ScoreRo
 // The average row's token for the mode.
 std::string average_row_token(scoring::ScoringMode mode);
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

@@ -6,7 +6,7 @@
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/json_input.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 namespace ji = json_input;
@@ -70,4 +70,4 @@ SceneResult parse_scene_result(const nlohmann::json& j, const std::string& sourc
   return r;
 }
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

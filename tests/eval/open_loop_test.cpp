@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <s2sim/policy/evaluation.h>
+#include <s2sim/eval/open_loop.h>
 #include <s2sim/scenarios/scene_codec.h>
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/sim/input_error.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 namespace fs = std::filesystem;
@@ -242,6 +242,28 @@ TEST(Evaluation, FailingPolicyMarksItsScenesInvalidAndTheRunGoesOn) {
   EXPECT_NE(csv.find("3,average,False,,,,,,,\n"), std::string::npos) << csv;
 }
 
+// The input side of what a scene may fail on: bad input (here its map) is an invalid row with
+// the input's message, and the other scenes are scored (a bug instead ends the run:
+// fill_run_folder_test.cpp).
+TEST(Evaluation, ASceneWithBadInputIsInvalidWithItsMessage) {
+  TempDir dir;
+  const std::string path = dir.file("lost.sqlite");
+  scenarios::StoreMetadata meta;
+  meta.split_name = "lost";
+  scenarios::SceneStoreWriter writer(path, meta);
+  writer.add(straight_scene("00000000000000a1", 10.0, -1.6, 10'000'000));
+  Scene elsewhere = straight_scene("00000000000000b2", 10.0, -1.6, 20'000'000);
+  elsewhere.map_name = "no_such_map";
+  writer.add(elsewhere);
+  writer.commit();
+  const EvaluationResult r = run_evaluation(options(path, dir.file("run"), "constant_velocity"));
+  ASSERT_EQ(r.scenes.size(), 2u);
+  EXPECT_TRUE(r.scenes[0].valid) << r.scenes[0].reason;
+  EXPECT_FALSE(r.scenes[1].valid);
+  EXPECT_EQ(r.scenes[1].reason.rfind("map 'no_such_map': ", 0), 0u) << r.scenes[1].reason;
+  EXPECT_FALSE(r.scenes[1].lost);
+}
+
 TEST(Evaluation, SelectionAndBadInput) {
   TempDir dir;
   const std::string store = make_store(dir);
@@ -305,4 +327,4 @@ TEST(Evaluation, RescoreWithAReferenceCacheGivesTheSameFiles) {
 }
 
 }  // namespace
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

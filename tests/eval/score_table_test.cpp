@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <s2sim/policy/score_table.h>
+#include <s2sim/eval/score_table.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 ScoreRow v1_row(const char* token, double nc, double dac, double ep, double ttc, double c,
@@ -80,4 +80,4 @@ TEST(ScoreTable, MeansUseNumpysPairwiseSummation) {
 }
 
 }  // namespace
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

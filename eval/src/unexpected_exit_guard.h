@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
 inline constexpr int kUnexpectedExitCode = 3;
 
@@ -34,4 +34,4 @@ class UnexpectedExitGuard {
 std::string unexpected_exit_message(const std::string& how, const std::string& scenes,
                                     const std::string& run_dir);
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

@@ -3,12 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include <s2sim/policy/shard.h>
+#include <s2sim/eval/shard.h>
 #include <s2sim/sim/input_error.h>
 
 namespace {
 
-using s2sim::policy::Shard;
+using s2sim::eval::Shard;
 
 s2sim::scenarios::SceneSummary scene(const char* token, const char* log, const char* ego) {
   s2sim::scenarios::SceneSummary s;
@@ -25,27 +25,27 @@ const std::vector<s2sim::scenarios::SceneSummary> kScenes = {
 
 TEST(Shard, WholeSequencesGoRoundRobinInOrderOfTheirFirstScene) {
   // Sequences: (A,e1)=0, (A,e2)=1, (B,e1)=2, (B,e7)=3.
-  EXPECT_EQ(s2sim::policy::shard_assignment(kScenes, 2),
+  EXPECT_EQ(s2sim::eval::shard_assignment(kScenes, 2),
             (std::vector<std::size_t>{0, 1, 0, 1, 0, 0, 1}));
-  EXPECT_EQ(s2sim::policy::shard_assignment(kScenes, 3),
+  EXPECT_EQ(s2sim::eval::shard_assignment(kScenes, 3),
             (std::vector<std::size_t>{0, 1, 0, 1, 2, 2, 0}));
   std::vector<std::string> tokens;
-  for (const auto& s : s2sim::policy::scenes_of_shard(kScenes, Shard{1, 3})) {
+  for (const auto& s : s2sim::eval::scenes_of_shard(kScenes, Shard{1, 3})) {
     tokens.push_back(s.token);
   }
   EXPECT_EQ(tokens, (std::vector<std::string>{"a2", "a4"}));
-  EXPECT_TRUE(s2sim::policy::scenes_of_shard(kScenes, Shard{4, 5}).empty());
-  EXPECT_EQ(s2sim::policy::scenes_of_shard(kScenes, Shard{}).size(), 7u);
+  EXPECT_TRUE(s2sim::eval::scenes_of_shard(kScenes, Shard{4, 5}).empty());
+  EXPECT_EQ(s2sim::eval::scenes_of_shard(kScenes, Shard{}).size(), 7u);
 }
 
 TEST(Shard, ParsesIOfNAndNamesTheOptionOtherwise) {
-  const Shard s = s2sim::policy::parse_shard("2/7");
+  const Shard s = s2sim::eval::parse_shard("2/7");
   EXPECT_EQ(s.index, 2u);
   EXPECT_EQ(s.count, 7u);
-  EXPECT_EQ(s2sim::policy::shard_name(s), "2/7");
+  EXPECT_EQ(s2sim::eval::shard_name(s), "2/7");
   for (const char* bad : {"3/3", "1/0", "-1/2", "1", "1/2/3", " 1/2", "1/100001", "a/b", "/2"}) {
     try {
-      s2sim::policy::parse_shard(bad);
+      s2sim::eval::parse_shard(bad);
       ADD_FAILURE() << bad << " accepted";
     } catch (const s2sim::InputError& e) {
       EXPECT_EQ(std::string(e.what()), std::string("--shard: expected I/N with 0 <= I < N <= "

@@ -6,7 +6,7 @@
 
 #include <s2sim/scenarios/scene_store.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
 // One part of a run split over machines or MPI ranks (`s2sim eval --shard I/N`); count 0 = the
 // whole run, unsharded.
@@ -32,4 +32,4 @@ std::vector<std::size_t> shard_assignment(const std::vector<scenarios::SceneSumm
 std::vector<scenarios::SceneSummary> scenes_of_shard(
     const std::vector<scenarios::SceneSummary>& scenes, const Shard& shard);
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
 // Progress of a long job on stderr: on a terminal a bar redrawn in place at most 10 times a
 // second ("eval navmini [=====>    ] 1234/12146  523/s  ETA 0:21"); otherwise a plain line at every
@@ -38,4 +38,10 @@ class ProgressMeter {
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
-}  // namespace s2sim::policy
+// What `--progress` asks for; kAuto: a bar on a terminal, lines otherwise.
+enum class ProgressDisplay { kAuto, kBar, kLines, kNone };
+ProgressMeter::Style progress_style(ProgressDisplay display);
+// The value of `--progress` (auto, bar, lines, none); throws InputError otherwise.
+ProgressDisplay progress_display_option(const std::string& text);
+
+}  // namespace s2sim::eval

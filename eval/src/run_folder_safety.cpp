@@ -14,7 +14,7 @@
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 namespace fs = std::filesystem;
@@ -108,4 +108,4 @@ std::optional<std::string> unsealed_journal_line(const std::string& line) {
   return json;
 }
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

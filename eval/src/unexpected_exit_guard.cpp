@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 // Plain arrays, not strings: the handlers run during exit(), after thread-local and possibly
@@ -88,4 +88,4 @@ UnexpectedExitGuard::Scene::~Scene() {
   if (slot_ >= 0) g_slots[static_cast<std::size_t>(slot_)].used.store(false);
 }
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
 // Throws InputError unless `run_dir` may hold this run: a new or empty folder, or (with
 // `resume`) an s2sim run folder. An existing run folder without `resume` is refused as before
@@ -36,4 +36,4 @@ std::string sealed_journal_line(const std::string& json);
 // match (an edited or damaged line).
 std::optional<std::string> unsealed_journal_line(const std::string& line);
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

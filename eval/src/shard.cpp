@@ -1,4 +1,4 @@
-#include "s2sim/policy/shard.h"
+#include "s2sim/eval/shard.h"
 
 #include <charconv>
 #include <map>
@@ -6,7 +6,7 @@
 
 #include <s2sim/sim/input_error.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 namespace {
 
 constexpr std::size_t kMaxShards = 100000;
@@ -59,4 +59,4 @@ std::vector<scenarios::SceneSummary> scenes_of_shard(
   return picked;
 }
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

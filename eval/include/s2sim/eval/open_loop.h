@@ -7,19 +7,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include <s2sim/eval/fill_run_folder.h>
+#include <s2sim/eval/shard.h>
 #include <s2sim/policy/guarded_policy.h>
 #include <s2sim/policy/plan_validation.h>
-#include <s2sim/policy/shard.h>
 #include <s2sim/scenarios/scene.h>
 #include <s2sim/scoring/aggregation.h>
 #include <s2sim/scoring/score_columns.h>
 
-namespace s2sim::policy {
+namespace s2sim::eval {
 
-enum class ProgressDisplay { kAuto, kBar, kLines, kNone };
+using policy::TrajectorySampling;
 
-// One `s2sim eval` run. Everything that changes the numbers is recorded in the run's manifest and
-// must match when a run is resumed.
+// The open-loop mode (NAVSIM's): every scene is one plan, rolled out against the logged world and
+// scored. One `s2sim eval` run. Everything that changes the numbers is recorded in the run's
+// manifest and must match when a run is resumed.
 struct EvaluationOptions {
   std::string store_path;   // the split's .sqlite scene store
   std::string split_label;  // the name the user gave (manifest, table)
@@ -33,7 +35,7 @@ struct EvaluationOptions {
   bool resume = false;
   std::vector<std::string> tokens;  // only these scenes (split order kept); empty = all
   std::size_t limit = 0;            // only the first N scenes of the split; 0 = all
-  // Only this shard of the selection (`--shard I/N`, policy/shard.h); the run folder is then one
+  // Only this shard of the selection (`--shard I/N`, eval/shard.h); the run folder is then one
   // part for `s2sim merge`. A shard may hold no scenes.
   Shard shard = {};
   double plan_timeout_s = 60.0;  // <= 0: no watchdog
@@ -111,4 +113,4 @@ std::string summary_table(const std::string& split, const std::string& policy,
                           scoring::ScoringMode mode, const std::vector<SceneResult>& scenes,
                           double wall_seconds);
 
-}  // namespace s2sim::policy
+}  // namespace s2sim::eval

@@ -1,10 +1,12 @@
-#include "s2sim/policy/progress_meter.h"
+#include "s2sim/eval/progress_meter.h"
 
 #include <algorithm>
 
 #include <unistd.h>
 
-namespace s2sim::policy {
+#include <s2sim/sim/input_error.h>
+
+namespace s2sim::eval {
 namespace {
 
 std::string clock_text(double seconds) {
@@ -81,4 +83,26 @@ void ProgressMeter::draw(bool final) {
   std::fflush(out_);
 }
 
-}  // namespace s2sim::policy
+ProgressDisplay progress_display_option(const std::string& s) {
+  if (s == "auto") return ProgressDisplay::kAuto;
+  if (s == "bar") return ProgressDisplay::kBar;
+  if (s == "lines") return ProgressDisplay::kLines;
+  if (s == "none") return ProgressDisplay::kNone;
+  throw InputError("--progress: expected auto, bar, lines or none, got '" + s + "'");
+}
+
+ProgressMeter::Style progress_style(ProgressDisplay d) {
+  switch (d) {
+    case ProgressDisplay::kBar:
+      return ProgressMeter::Style::kBar;
+    case ProgressDisplay::kLines:
+      return ProgressMeter::Style::kLines;
+    case ProgressDisplay::kNone:
+      return ProgressMeter::Style::kNone;
+    case ProgressDisplay::kAuto:
+      break;
+  }
+  return ProgressMeter::automatic();
+}
+
+}  // namespace s2sim::eval
