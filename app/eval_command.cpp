@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,7 +11,6 @@
 #include <vector>
 
 #include <s2sim/eval/open_loop.h>
-#include <s2sim/eval/run_folder.h>
 #include <s2sim/policy/plan_validation.h>
 #include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/score_columns.h>
@@ -132,39 +130,6 @@ void run_eval(const EvalArgs& a) {
   }
 }
 
-// What rescore_run would otherwise do silently: score only the scenes it has trajectories for
-// (exit 0 with fewer rows than the run), or overwrite a run's own scores.csv while its manifest
-// still names the first scorer.
-void check_rescore(const std::string& run_dir, const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::equivalent(out_dir, run_dir, ec) && !ec) {
-    throw InputError("--out " + out_dir + ": is the run folder " + run_dir +
-                     " itself (its scores.csv belongs to the scorer its manifest names); "
-                     "give another folder, default RUN/rescore-<scorer>");
-  }
-  if (fs::exists(fs::path(out_dir) / "manifest.json", ec)) {
-    throw InputError("--out " + out_dir +
-                     ": is a run folder (it has a manifest.json); give "
-                     "another folder, default RUN/rescore-<scorer>");
-  }
-  const eval::RunFolder run = eval::read_run_folder(run_dir);
-  const auto trajectories = eval::read_run_trajectories(run);
-  const std::string file = (fs::path(run_dir) / "trajectories.json").string();
-  const std::string counts = " (" + std::to_string(run.rows.size()) + " scenes in scores.csv, " +
-                             std::to_string(trajectories.size()) + " in trajectories.json)";
-  for (const eval::RunRow& row : run.rows) {
-    if (!trajectories.contains(row.token)) {
-      throw InputError(file + ": no trajectory for scene " + row.token + " of the run" + counts);
-    }
-  }
-  for (const auto& [token, trajectory] : trajectories) {
-    if (run.row_index(token) == std::string::npos) {
-      throw InputError(file + ": scene " + token + " is not a scene of the run" + counts);
-    }
-  }
-}
-
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -245,7 +210,7 @@ void add_eval_command(CLI::App& app) {
     const auto& [run, scorer, out, jobs, progress, reference_cache] = *r;
     const scoring::ScoringMode mode = scoring::scoring_mode_option(scorer);
     const std::string out_dir = out.empty() ? run + "/rescore-" + scorer : out;
-    check_rescore(run, out_dir);
+    eval::check_rescore_folders(run, out_dir);
     const eval::EvaluationResult result = eval::rescore_run(
         run, mode, out_dir, jobs, eval::progress_display_option(progress), reference_cache);
     std::cout << result.table << "written to: " << out_dir << "\n";

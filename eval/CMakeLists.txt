@@ -6,6 +6,7 @@ s2sim_library(eval
     src/policy_setup.cpp
     src/progress_meter.cpp
     src/rescore.cpp
+    src/rescore_checks.cpp
     src/run_folder.cpp
     src/run_folder_safety.cpp
     src/run_journal.cpp

@@ -101,6 +101,11 @@ EvaluationResult rescore_run(const std::string& run_dir, scoring::ScoringMode mo
                              ProgressDisplay progress = ProgressDisplay::kAuto,
                              const std::string& reference_cache_dir = {});
 
+// What rescore_run would otherwise do silently, refused with an InputError: score only the
+// scenes it has trajectories for (exit 0 with fewer rows than the run), or overwrite a run's own
+// scores.csv while its manifest still names the first scorer (`out_dir` is the run or a run).
+void check_rescore_folders(const std::string& run_dir, const std::string& out_dir);
+
 // Writes scores.csv, trajectories.json and summary.json of a run's scenes (split order) into
 // `run_dir` and fills result.summary and result.table: the end of run_evaluation, and what
 // `s2sim merge` writes for the merged parts, so both give the same bytes.
