@@ -10,8 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <s2sim/policy/progress_meter.h>
+#include <s2sim/eval/progress_meter.h>
 #include <s2sim/scenarios/scene_store.h>
+#include <s2sim/scenarios/split_store.h>
 #include <s2sim/scoring/scene_maps.h>
 #include <s2sim/sensors/dataset_export.h>
 #include <s2sim/sensors/model_inputs.h>
@@ -19,7 +20,6 @@
 
 #include "commands.h"
 #include "option_checks.h"
-#include "split_store.h"
 
 namespace s2sim::app {
 namespace {
@@ -70,8 +70,8 @@ sensors::DatasetExportSpec spec_of(const DatasetArgs& a) {
 
 void run_export(const DatasetArgs& a) {
   const sensors::DatasetExportSpec spec = spec_of(a);
-  const std::string store_path = split_store_path(a.split, a.data_dir);
-  if (const std::string w = outdated_store_warning(a.split, store_path); !w.empty()) {
+  const std::string store_path = scenarios::split_store_path(a.split, a.data_dir);
+  if (const std::string w = scenarios::outdated_store_warning(a.split, store_path); !w.empty()) {
     std::fprintf(stderr, "s2sim: %s\n", w.c_str());
   }
   const scenarios::SceneStore store = scenarios::SceneStore::open(store_path);
@@ -96,13 +96,13 @@ void run_export(const DatasetArgs& a) {
   const int jobs =
       a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // Made at the first sample, so that a refused --out prints only its error.
-  std::unique_ptr<policy::ProgressMeter> meter;
+  std::unique_ptr<eval::ProgressMeter> meter;
   std::once_flag meter_made;
   const auto progress = [&](std::size_t n) {
     std::call_once(meter_made, [&] {
-      meter = std::make_unique<policy::ProgressMeter>(
+      meter = std::make_unique<eval::ProgressMeter>(
           "export " + std::string(sensors::feature_set_name(spec.features)), tokens.size(),
-          a.quiet ? policy::ProgressMeter::Style::kNone : policy::ProgressMeter::automatic());
+          a.quiet ? eval::ProgressMeter::Style::kNone : eval::ProgressMeter::automatic());
     });
     meter->advance(n);
   };
