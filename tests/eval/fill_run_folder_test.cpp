@@ -132,7 +132,7 @@ RunFolderOptions options(const std::string& store, const std::string& run_dir) {
   return o;
 }
 
-TEST(RunFolder, AnInvalidSceneIsARowAndTheRunGoesOn) {
+TEST(FillRunFolder, AnInvalidSceneIsARowAndTheRunGoesOn) {
   TempDir dir;
   TinyMode mode;
   const RunFolderResult r = fill_run_folder(options(make_store(dir), dir.file("run")), mode);
@@ -152,7 +152,7 @@ TEST(RunFolder, AnInvalidSceneIsARowAndTheRunGoesOn) {
   EXPECT_NE(r.table.find("     T0      S\n   20.0   20.0\n"), std::string::npos) << r.table;
 }
 
-TEST(RunFolder, ABugEndsTheRunNamingTheSceneAndResumeCompletesIt) {
+TEST(FillRunFolder, ABugEndsTheRunNamingTheSceneAndResumeCompletesIt) {
   TempDir dir;
   const std::string store = make_store(dir);
   TinyMode buggy;
