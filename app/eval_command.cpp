@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <s2sim/eval/closed_loop_eval.h>
 #include <s2sim/eval/open_loop.h>
 #include <s2sim/policy/plan_validation.h>
 #include <s2sim/scenarios/split_store.h>
@@ -53,6 +54,12 @@ struct EvalArgs {
   bool allow_remote = false;
   std::string shard;  // "I/N"
   bool mpi = false;
+  std::string mode = "open-loop";
+  std::string agents = "log";
+  double horizon_s = 15.0;
+  double replan_period_s = 0.5;
+  std::string episodes;
+  bool closed_loop_option = false;  // one of the four above was given
 };
 
 std::vector<std::string> split_tokens(const std::string& list) {
@@ -114,6 +121,7 @@ void run_eval(const EvalArgs& a) {
   o.allow_non_loopback = a.allow_remote;
   if (!a.shard.empty()) o.shard = eval::parse_shard(a.shard);
   if (a.mpi) {
+    if (a.mode == "closed-loop") throw InputError("--mpi runs --mode open-loop only (use --shard)");
     if (!a.shard.empty()) {
       throw InputError(
           "--mpi and --shard exclude each other (under --mpi, rank r of N is shard r/N)");
@@ -121,6 +129,31 @@ void run_eval(const EvalArgs& a) {
     if (a.out.empty()) throw InputError("--mpi needs --out RUN_FOLDER (all ranks write into it)");
     run_mpi_eval(o);
     return;
+  }
+  if (a.mode == "closed-loop") {
+    if (a.scorer != "navsim-v1") {
+      throw InputError("--scorer does not apply to --mode closed-loop (it has its own scores)");
+    }
+    eval::ClosedLoopOptions c;
+    c.agents = closed_loop::parse_agents_mode(a.agents);
+    c.horizon_s = a.horizon_s;
+    c.replan_period_s = a.replan_period_s;
+    c.episodes_path = a.episodes.empty() ? eval::default_episode_store(o.store_path) : a.episodes;
+    c.run = std::move(o);
+    const eval::RunFolderResult r = eval::run_closed_loop(c);
+    std::cout << r.table << "run folder: " << c.run.run_dir << "\n";
+    const std::size_t invalid = r.summary["invalid"].get<std::size_t>();
+    if (invalid > 0) {
+      std::cout << invalid << " invalid episodes (reasons in " << c.run.run_dir
+                << "/summary.json)\n";
+    }
+    return;
+  }
+  if (a.mode != "open-loop") {
+    throw InputError("--mode: '" + a.mode + "' is not a mode (open-loop, closed-loop)");
+  }
+  if (a.closed_loop_option) {
+    throw InputError("--agents, --horizon, --replan and --episodes need --mode closed-loop");
   }
   const eval::EvaluationResult r = eval::run_evaluation(o);
   std::cout << r.table << "run folder: " << o.run_dir << "\n";
@@ -188,6 +221,24 @@ void add_eval_command(CLI::App& app) {
                 std::string("Under mpirun: rank r evaluates shard r/N into OUT/parts/r, rank 0 "
                             "merges into --out") +
                     (mpi_available() ? "" : " (not in this build: no MPI)"));
+  cmd->add_option("--mode", a->mode,
+                  "open-loop (default: one plan per scene, NAVSIM) or closed-loop (re-planning "
+                  "episodes; docs/closed_loop.md)");
+  const auto closed_loop_given = [a](const std::string&) { a->closed_loop_option = true; };
+  cmd->add_option("--agents", a->agents, "Closed loop: background agents, log (default) or idm")
+      ->each(closed_loop_given);
+  cmd->add_option("--horizon", a->horizon_s,
+                  "Closed loop: episode length in seconds, cut to the log (default 15)")
+      ->check(finite_in(0.1, 3600.0))
+      ->each(closed_loop_given);
+  cmd->add_option("--replan", a->replan_period_s,
+                  "Closed loop: seconds between plans, a multiple of 0.1 up to 4 (default 0.5)")
+      ->check(finite_in(0.1, 4.0))
+      ->each(closed_loop_given);
+  cmd->add_option("--episodes", a->episodes,
+                  "Closed loop: the episode store (default: <store>.episodes.sqlite beside the "
+                  "scene store if it exists, else the scenes' own 5 s logs)")
+      ->each(closed_loop_given);
   cmd->callback([a] { run_eval(*a); });
 
   auto r = std::make_shared<

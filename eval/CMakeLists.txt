@@ -1,5 +1,6 @@
 s2sim_library(eval
   SOURCES
+    src/closed_loop_runner.cpp
     src/fill_run_folder.cpp
     src/open_loop_runner.cpp
     src/open_loop_scene.cpp
@@ -20,5 +21,5 @@ s2sim_library(eval
     src/sensor_setup.cpp
     src/shard.cpp
     src/unexpected_exit_guard.cpp
-  PUBLIC_DEPS s2sim_policy s2sim_scenarios s2sim_scoring s2sim_sim
+  PUBLIC_DEPS s2sim_closed_loop s2sim_policy s2sim_scenarios s2sim_scoring s2sim_sim
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads TBB::tbb spdlog::spdlog)

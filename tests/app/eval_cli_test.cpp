@@ -205,3 +205,84 @@ TEST_F(EvalCli, AKilledRunResumesToTheFilesOfAnUninterruptedOne) {
 }
 
 }  // namespace
+
+// --mode closed-loop on the same split: one episode per scene on the scenes' own 5 s logs (the
+// split has no episode store), with its own columns and one episode file per scene.
+TEST_F(EvalCli, ClosedLoopRunsOneEpisodePerScene) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const Result r = eval("constant_velocity", "cl1", "--mode closed-loop --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("closed-loop (log agents)"), std::string::npos) << r.out;
+  const auto rows = csv_rows(read(*dir_ / "cl1" / "scores.csv"));
+  ASSERT_GE(rows.size(), 3u);
+  const std::vector<std::string> header = {"",
+                                           "token",
+                                           "valid",
+                                           "no_ego_at_fault_collisions",
+                                           "drivable_area_compliance",
+                                           "driving_direction_compliance",
+                                           "ego_is_making_progress",
+                                           "ego_progress_along_expert_route",
+                                           "time_to_collision_within_bound",
+                                           "speed_limit_compliance",
+                                           "ego_is_comfortable",
+                                           "nuplan_score",
+                                           "pdms_no_at_fault_collisions",
+                                           "pdms_drivable_area_compliance",
+                                           "pdms_ego_progress",
+                                           "pdms_time_to_collision_within_bound",
+                                           "pdms_comfort",
+                                           "score"};
+  EXPECT_EQ(rows[0], header);
+  EXPECT_EQ(rows.back()[1], "average");
+  const json manifest = json::parse(read(*dir_ / "cl1" / "manifest.json"));
+  EXPECT_EQ(manifest["scorer"]["mode"], "closed-loop");
+  EXPECT_EQ(manifest["closed_loop"]["agents"], "log");
+  EXPECT_EQ(manifest["closed_loop"]["replan_period_s"], 0.5);
+  EXPECT_EQ(manifest["closed_loop"]["horizon_s"], 15.0);
+  EXPECT_EQ(manifest["closed_loop"]["effective_horizon_s"], 5.0);
+  EXPECT_EQ(manifest["closed_loop"]["episodes"]["source"], "scene_logs");
+  // 5 s at 0.1 s from t0, a plan every 0.5 s.
+  const std::string token = rows[1][1];
+  const json episode = json::parse(read(*dir_ / "cl1" / "episodes" / (token + ".json")));
+  EXPECT_EQ(episode["format"], "s2sim-episode/1");
+  EXPECT_EQ(episode["ego"].size(), 51u);
+  EXPECT_EQ(episode["agents"].size(), 51u);
+  EXPECT_EQ(episode["plans"].size(), 10u);
+  EXPECT_EQ(episode["plans"][1]["step"], 5);
+}
+
+TEST_F(EvalCli, ClosedLoopOneAndTwoJobsWriteTheSameBytes) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const std::string mode = "--mode closed-loop --agents idm --horizon 3 --replan 1 ";
+  ASSERT_EQ(eval("pdm_closed", "clj1", mode + "--jobs 1").exit_code, 0);
+  ASSERT_EQ(eval("pdm_closed", "clj2", mode + "--jobs 2").exit_code, 0);
+  const std::string one = read(*dir_ / "clj1" / "scores.csv");
+  EXPECT_EQ(one, read(*dir_ / "clj2" / "scores.csv"));
+  std::size_t episodes = 0;
+  for (const auto& e : fs::directory_iterator(*dir_ / "clj1" / "episodes")) {
+    EXPECT_EQ(read(e.path()), read(*dir_ / "clj2" / "episodes" / e.path().filename())) << e.path();
+    ++episodes;
+  }
+  EXPECT_EQ(episodes + 2, csv_rows(one).size());  // header and average
+  const json episode =
+      json::parse(read(*dir_ / "clj1" / "episodes" / (csv_rows(one)[1][1] + ".json")));
+  EXPECT_EQ(episode["ego"].size(), 31u);
+  EXPECT_EQ(episode["plans"].size(), 3u);
+}
+
+TEST_F(EvalCli, ClosedLoopOptionsAreChecked) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const auto refused = [&](const std::string& extra, const std::string& message) {
+    const Result r = eval("constant_velocity", "bad", extra);
+    EXPECT_EQ(r.exit_code, 2) << extra;
+    EXPECT_NE(r.err.find(message), std::string::npos) << extra << ": " << r.err;
+    EXPECT_FALSE(fs::exists(*dir_ / "bad" / "scores.csv")) << extra;
+  };
+  refused("--mode closed", "--mode: 'closed' is not a mode (open-loop, closed-loop)");
+  refused("--mode closed-loop --agents crowd", "crowd");
+  refused("--mode closed-loop --replan 0.25", "--replan 0.250000: the replanning period");
+  refused("--agents idm", "--agents, --horizon, --replan and --episodes need --mode closed-loop");
+  refused("--mode closed-loop --scorer navsim-v2", "--scorer does not apply to --mode closed-loop");
+  refused("--mode closed-loop --episodes " + (*dir_ / "none.sqlite").string(), "none.sqlite");
+}
