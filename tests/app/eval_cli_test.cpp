@@ -286,3 +286,49 @@ TEST_F(EvalCli, ClosedLoopOptionsAreChecked) {
   refused("--mode closed-loop --scorer navsim-v2", "--scorer does not apply to --mode closed-loop");
   refused("--mode closed-loop --episodes " + (*dir_ / "none.sqlite").string(), "none.sqlite");
 }
+
+TEST_F(EvalCli, ClosedLoopKilledRunResumesToTheSameFiles) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  // Two plans of 50 ms per episode: slow enough to be killed mid-run, one job.
+  const std::string policy = plugin("misbehaving") +
+                             " --policy-config mode=ok --policy-config sleep_ms=50 --jobs 1 "
+                             "--mode closed-loop --horizon 2 --replan 1";
+  ASSERT_EQ(eval(policy, "clfull").exit_code, 0);
+
+  const fs::path cut = *dir_ / "clcut";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const std::string c = "exec env " + environment() + " " + s2sim::cli_test::s2sim_binary() +
+                          " eval --split " + store() + " --policy " + policy + " --out " +
+                          cut.string() + " --progress none >/dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::size_t done = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string journal = read(cut / "journal.jsonl");
+    done = static_cast<std::size_t>(std::count(journal.begin(), journal.end(), '\n'));
+    if (done >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
+  ASSERT_GE(done, 3u);
+
+  const Result resumed = eval(policy, "clcut", "--resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_EQ(read(*dir_ / "clfull" / "scores.csv"), read(cut / "scores.csv"));
+  for (const auto& e : fs::directory_iterator(*dir_ / "clfull" / "episodes")) {
+    EXPECT_EQ(read(e.path()), read(cut / "episodes" / e.path().filename())) << e.path();
+  }
+  const json summary = json::parse(read(cut / "summary.json"));
+  EXPECT_GE(summary["timing"]["resumed_scenes"].get<int>(), 3);
+  // Only the closed-loop options changed: the manifest refuses the resumption.
+  const Result other = eval(policy + " --replan 0.5", "clcut", "--resume");
+  EXPECT_EQ(other.exit_code, 2) << other.out << other.err;
+}
