@@ -332,3 +332,46 @@ TEST_F(EvalCli, ClosedLoopKilledRunResumesToTheSameFiles) {
   const Result other = eval(policy + " --replan 0.5", "clcut", "--resume");
   EXPECT_EQ(other.exit_code, 2) << other.out << other.err;
 }
+
+// Issue 13's check: one plan, log agents, a 4 s horizon and no replanning are NAVSIM v1's
+// rollout. The episode's 41 ego states equal, bit for bit, what `s2sim simulate` makes of the
+// open-loop run's plan from the same logged t0 state.
+TEST_F(EvalCli, ClosedLoopOnePlanIsTheOpenLoopRollout) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  ASSERT_EQ(eval("constant_velocity", "olplan", "--limit 3").exit_code, 0);
+  ASSERT_EQ(
+      eval("constant_velocity", "clplan", "--limit 3 --mode closed-loop --horizon 4 --replan 4")
+          .exit_code,
+      0);
+  const json trajectories = json::parse(read(*dir_ / "olplan" / "trajectories.json"));
+  ASSERT_EQ(trajectories["trajectories"].size(), 3u);
+  for (const json& t : trajectories["trajectories"]) {
+    const std::string token = t["token"];
+    const json episode = json::parse(read(*dir_ / "clplan" / "episodes" / (token + ".json")));
+    ASSERT_EQ(episode["plans"].size(), 1u) << token;
+    const json& s = episode["ego"][0];
+    const json c = {{"initial",
+                     {{"x", s[0]},
+                      {"y", s[1]},
+                      {"heading", s[2]},
+                      {"vx", s[3]},
+                      {"vy", s[4]},
+                      {"ax", s[5]},
+                      {"ay", s[6]},
+                      {"timestamp_us", episode["t0_us"]}}},
+                    {"poses", t["poses"]},
+                    {"interval", t["interval_s"]}};
+    std::ofstream(*dir_ / "case.json") << c.dump();
+    const Result sim = run("simulate --input " + (*dir_ / "case.json").string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    const json states = json::parse(sim.out)["states"];
+    ASSERT_EQ(states.size(), 41u);
+    ASSERT_EQ(episode["ego"].size(), 41u);
+    for (std::size_t k = 0; k < 41; ++k) {
+      for (std::size_t f = 0; f < 11; ++f) {
+        EXPECT_EQ(states[k][f].get<double>(), episode["ego"][k][f].get<double>())
+            << token << " state " << k << " field " << f;
+      }
+    }
+  }
+}
