@@ -20,9 +20,23 @@ option(S2SIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # The precompiled headers (app/, tests/) are cacheable only with these sloppiness settings
+  # and GCC's -fpch-preprocess (s2sim_precompiled_headers).
+  set(ccache_launcher ${CMAKE_COMMAND} -E env
+    CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+    ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${ccache_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ccache_launcher})
 endif()
+
+# Precompiled headers for a target (`target_precompile_headers` arguments after the target),
+# with the flag ccache needs to cache what uses them.
+function(s2sim_precompiled_headers target)
+  target_precompile_headers(${target} ${ARGN})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -fpch-preprocess)
+  endif()
+endfunction()
 
 if(S2SIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

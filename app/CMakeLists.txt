@@ -18,6 +18,8 @@ add_executable(s2sim
   standard_output.cpp)
 target_link_libraries(s2sim PRIVATE s2sim_sim s2sim_maps s2sim_scenarios s2sim_scoring s2sim_sensors s2sim_policy s2sim_eval s2sim_replay CLI11::CLI11 nlohmann_json::nlohmann_json)
 s2sim_warnings(s2sim)
+# CLI11 alone costs about 9 s of compiler time per file; every subcommand file includes it.
+s2sim_precompiled_headers(s2sim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(s2sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # `eval --mpi` with Debian's OpenMPI (optional): MPI is seen by mpi_eval.cpp only.

@@ -5,18 +5,42 @@ set(S2SIM_TEST_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(S2SIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the repo")
 get_filename_component(S2SIM_SHARED_DIR "${S2SIM_SHARED_DIR}" ABSOLUTE)
 
+# GoogleTest and nlohmann/json cost about 2 and 3 s of compiler time per test file, more than
+# most tests' own code: they are precompiled once, in an executable target with the test
+# executables' flags, and reused by every test executable.
+set(S2SIM_TEST_DEFINITIONS
+  S2SIM_SHARED_DIR="${S2SIM_SHARED_DIR}"
+  S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  S2SIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  S2SIM_PYTHON="${S2SIM_PYTHON}")
+add_executable(s2sim_test_pch cmake/test_pch.cpp)
+target_link_libraries(s2sim_test_pch PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(s2sim_test_pch PRIVATE ${S2SIM_TEST_DEFINITIONS})
+# GCC 12 at -O3 reports false positives inside std::string concatenation ("p" + to_string(i))
+# in some test files once GoogleTest and json are precompiled (GCC bugs 105651, 106199).
+function(s2sim_test_warnings target)
+  target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread
+    -Wno-array-bounds)
+endfunction()
+s2sim_warnings(s2sim_test_pch)
+s2sim_test_warnings(s2sim_test_pch)
+s2sim_precompiled_headers(s2sim_test_pch PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
+
 # s2sim_test(<name> SOURCES ... LIBS ... [LABELS ...])
 # Labels: "slow" marks end-to-end tests that CI runs only in the Release pass.
 function(s2sim_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  # The sanitizer pass leaves slow tests out (scripts/test.sh), so its tree does not build them.
+  if(S2SIM_SANITIZE AND "slow" IN_LIST ARG_LABELS)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    S2SIM_SHARED_DIR="${S2SIM_SHARED_DIR}"
-    S2SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    S2SIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    S2SIM_PYTHON="${S2SIM_PYTHON}")
+  target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE ${S2SIM_TEST_DEFINITIONS})
   s2sim_warnings(${name})
+  s2sim_test_warnings(${name})
+  s2sim_precompiled_headers(${name} REUSE_FROM s2sim_test_pch)
   set(labels ${ARG_LABELS})
   if(NOT labels)
     set(labels unit)
