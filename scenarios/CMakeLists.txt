@@ -2,11 +2,13 @@ s2sim_library(scenarios
   SOURCES
     src/demand.cpp
     src/driving_command.cpp
+    src/sample_channels.cpp
     src/scene.cpp
     src/episode_codec.cpp
     src/episode_generation.cpp
     src/episode_log.cpp
     src/episode_store.cpp
+    src/grid_stream.cpp
     src/scene_codec.cpp
     src/scene_json.cpp
     src/scene_mining.cpp
@@ -15,6 +17,7 @@ s2sim_library(scenarios
     src/sumo_conversion.cpp
     src/sumo_session.cpp
     src/split_definition.cpp
+    src/sqlite_file.cpp
     src/split_store.cpp
     src/split_generation.cpp
     src/traffic_run.cpp

@@ -10,6 +10,8 @@
 
 #include <s2sim/sim/input_error.h>
 
+#include "sqlite_file.h"
+
 namespace s2sim::scenarios {
 namespace {
 
@@ -18,18 +20,6 @@ namespace fs = std::filesystem;
 // 'S2SE' in SQLite's application_id: tells episode stores from scene stores ('S2SS').
 constexpr std::int32_t kApplicationId = 0x53325345;
 constexpr int kEncodingDeflated = 1;
-
-std::string deflate(std::string_view raw) {
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::string out(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
-                reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
-                6) != Z_OK) {
-    throw std::runtime_error("zlib compression failed");
-  }
-  out.resize(size);
-  return out;
-}
 
 std::string inflate(const void* data, std::size_t size, std::int64_t raw_size,
                     const std::string& context) {
@@ -44,57 +34,6 @@ std::string inflate(const void* data, std::size_t size, std::int64_t raw_size,
     throw InputError(context + ": damaged episode data (decompression failed)");
   }
   return out;
-}
-
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql, const std::string& path) : path_(path) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw InputError(path + ": " + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw InputError(path_ + ": " + sqlite3_errmsg(sqlite3_db_handle(stmt_)));
-  }
-  void bind(int i, std::string_view s) {
-    sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
-  }
-  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
-  void bind(int i, double v) { sqlite3_bind_double(stmt_, i, v); }
-  void bind_blob(int i, std::string_view b) {
-    sqlite3_bind_blob(stmt_, i, b.data(), static_cast<int>(b.size()), SQLITE_TRANSIENT);
-  }
-  std::string text(int col) {
-    const auto* p = sqlite3_column_text(stmt_, col);
-    return p ? std::string(reinterpret_cast<const char*>(p),
-                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
-             : std::string();
-  }
-  std::int64_t integer(int col) { return sqlite3_column_int64(stmt_, col); }
-  const void* blob(int col, std::size_t& size) {
-    const void* p = sqlite3_column_blob(stmt_, col);
-    size = static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col));
-    return p;
-  }
-
- private:
-  sqlite3_stmt* stmt_ = nullptr;
-  const std::string& path_;
-};
-
-void exec(sqlite3* db, const char* sql, const std::string& path) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : sqlite3_errmsg(db);
-    sqlite3_free(err);
-    throw InputError(path + ": " + msg);
-  }
 }
 
 std::string format_seconds(double s) {
@@ -144,10 +83,8 @@ EpisodeStore EpisodeStore::open(const std::string& path) {
   };
   std::int64_t application_id = 0, user_version = 0;
   try {
-    Statement a(impl->db, "PRAGMA application_id", path);
-    if (a.step()) application_id = a.integer(0);
-    Statement u(impl->db, "PRAGMA user_version", path);
-    if (u.step()) user_version = u.integer(0);
+    application_id = pragma_int(impl->db, "PRAGMA application_id", path);
+    user_version = pragma_int(impl->db, "PRAGMA user_version", path);
   } catch (const InputError&) {
     throw not_ours("not an SQLite database");
   }
@@ -157,13 +94,7 @@ EpisodeStore EpisodeStore::open(const std::string& path) {
                      " is newer than this s2sim's (" + std::to_string(kEpisodeStoreSchemaVersion) +
                      ")");
   }
-  std::map<std::string, std::string> meta;
-  try {
-    Statement st(impl->db, "SELECT key, value FROM meta", path);
-    while (st.step()) meta[st.text(0)] = st.text(1);
-  } catch (const InputError& e) {
-    throw InputError(path + ": damaged episode store (meta table: " + e.what() + ")");
-  }
+  const std::map<std::string, std::string> meta = read_meta(impl->db, path, "episode store");
   const auto get = [&](const std::string& key) {
     const auto it = meta.find(key);
     if (it == meta.end()) {
@@ -310,7 +241,7 @@ void EpisodeStoreWriter::add_encoded(const std::string& token, double horizon_s,
   st.bind(2, horizon_s);
   st.bind(3, static_cast<std::int64_t>(encoded.size()));
   st.bind(4, static_cast<std::int64_t>(kEncodingDeflated));
-  st.bind_blob(5, deflate(encoded));
+  st.bind_blob(5, deflate_bytes(encoded));
   try {
     st.step();
   } catch (const InputError&) {

@@ -1,8 +1,6 @@
 #include "s2sim/scenarios/scene_codec.h"
 
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -11,133 +9,39 @@
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
+#include "grid_stream.h"
+#include "sample_channels.h"
+
 namespace s2sim::scenarios {
 namespace {
 
 constexpr char kMagic[4] = {'S', '2', 'S', 'N'};
 
-// Storage grid, steps per unit.
-constexpr double kPositionScale = 1e4;
-constexpr double kHeadingScale = 1e6;
-constexpr double kRateScale = 1e4;
 constexpr std::size_t kPresenceBytes = (kNumSamples + 7) / 8;
 constexpr std::uint64_t kMaxCount = 1u << 20;
 constexpr std::uint64_t kMaxStringBytes = 1u << 16;
 
-class Writer {
+constexpr GridWording kWording = {.data = "scene data", .bad_channel = "bad channel token"};
+
+// The scene format's own checks on top of the shared stream: counts bounded by the bytes left,
+// fixed-size sample bitmaps without padding bits.
+class Reader : public GridReader {
  public:
-  void byte(std::uint8_t b) { out_.push_back(static_cast<char>(b)); }
-  void varint(std::uint64_t v) {
-    while (v >= 0x80) {
-      byte(static_cast<std::uint8_t>(v | 0x80));
-      v >>= 7;
-    }
-    byte(static_cast<std::uint8_t>(v));
-  }
-  void signed_varint(std::int64_t v) {
-    varint((static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
-  }
-  void raw_double(double v) {
-    const auto bits = std::bit_cast<std::uint64_t>(v);
-    for (int i = 0; i < 8; ++i) byte(static_cast<std::uint8_t>(bits >> (8 * i)));
-  }
-  void string(std::string_view s) {
-    varint(s.size());
-    out_.append(s);
-  }
-  void strings(const std::vector<std::string>& list) {
-    varint(list.size());
-    for (const auto& s : list) string(s);
-  }
-  void bits(const std::array<bool, kNumSamples>& flags) {
-    for (std::size_t b = 0; b < kPresenceBytes; ++b) {
-      std::uint8_t v = 0;
-      for (std::size_t k = 0; k < 8 && 8 * b + k < kNumSamples; ++k) {
-        if (flags[8 * b + k]) v = static_cast<std::uint8_t>(v | (1u << k));
-      }
-      byte(v);
-    }
-  }
-  std::string take() { return std::move(out_); }
-
- private:
-  std::string out_;
-};
-
-// A channel of doubles on a grid of 1/scale: a value v with llround(v*scale)/scale == v
-// (bitwise) is written as the varint (zigzag(q - previous q) << 1); anything else as the varint 1
-// followed by its 8 raw bytes.
-class ChannelWriter {
- public:
-  ChannelWriter(Writer& w, double scale) : w_(w), scale_(scale) {}
-  void put(double v) {
-    const double scaled = v * scale_;
-    if (std::isfinite(scaled) && std::fabs(scaled) < 4.0e15) {
-      const std::int64_t q = std::llround(scaled);
-      const double back = static_cast<double>(q) / scale_;
-      if (std::bit_cast<std::uint64_t>(back) == std::bit_cast<std::uint64_t>(v)) {
-        const std::int64_t delta = q - previous_;
-        const std::uint64_t zz =
-            (static_cast<std::uint64_t>(delta) << 1) ^ static_cast<std::uint64_t>(delta >> 63);
-        w_.varint(zz << 1);
-        previous_ = q;
-        return;
-      }
-    }
-    w_.varint(1);
-    w_.raw_double(v);
-  }
-
- private:
-  Writer& w_;
-  double scale_;
-  std::int64_t previous_ = 0;
-};
-
-class Reader {
- public:
-  Reader(std::string_view bytes, const std::string& context) : in_(bytes), context_(context) {}
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(context_ + ": corrupt scene data: " + what + " (at byte " +
-                     std::to_string(pos_) + ")");
-  }
-  std::uint8_t byte() {
-    if (pos_ >= in_.size()) fail("unexpected end");
-    return static_cast<std::uint8_t>(in_[pos_++]);
-  }
-  std::uint64_t varint() {
-    std::uint64_t v = 0;
-    for (int shift = 0; shift < 64; shift += 7) {
-      const std::uint8_t b = byte();
-      v |= static_cast<std::uint64_t>(b & 0x7f) << shift;
-      if ((b & 0x80) == 0) return v;
-    }
-    fail("varint too long");
-  }
-  std::int64_t signed_varint() {
-    const std::uint64_t z = varint();
-    return static_cast<std::int64_t>((z >> 1) ^ (~(z & 1) + 1));
-  }
-  double raw_double() {
-    std::uint64_t bits = 0;
-    for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(byte()) << (8 * i);
-    return std::bit_cast<double>(bits);
-  }
+  Reader(std::string_view bytes, const std::string& context)
+      : GridReader(bytes, context, kWording) {}
   std::uint64_t count(const char* what) {
     const std::uint64_t n = varint();
     // Every element takes at least one byte: a count beyond the bytes left is damage, and it
     // must fail before a resize allocates it (a 3 KB row asked for 120 MB of tracks).
-    if (n > kMaxCount || n > in_.size() - pos_) {
+    if (n > kMaxCount || n > bytes_left()) {
       fail(std::string("implausible ") + what + " count " + std::to_string(n));
     }
     return n;
   }
   std::string string() {
     const std::uint64_t n = varint();
-    if (n > kMaxStringBytes || n > in_.size() - pos_) fail("string length out of range");
-    std::string s(in_.substr(pos_, n));
-    pos_ += n;
-    return s;
+    if (n > kMaxStringBytes || n > bytes_left()) fail("string length out of range");
+    return chars(n);
   }
   std::vector<std::string> strings() {
     std::vector<std::string> list(count("string list"));
@@ -159,34 +63,9 @@ class Reader {
     }
     return flags;
   }
-  bool at_end() const { return pos_ == in_.size(); }
-
- private:
-  std::string_view in_;
-  const std::string& context_;
-  std::size_t pos_ = 0;
 };
 
-class ChannelReader {
- public:
-  ChannelReader(Reader& r, double scale) : r_(r), scale_(scale) {}
-  double get() {
-    const std::uint64_t token = r_.varint();
-    if (token == 1) return r_.raw_double();
-    if (token & 1) r_.fail("bad channel token");
-    const std::uint64_t zz = token >> 1;
-    const auto delta = static_cast<std::int64_t>((zz >> 1) ^ (~(zz & 1) + 1));
-    previous_ += delta;
-    return static_cast<double>(previous_) / scale_;
-  }
-
- private:
-  Reader& r_;
-  double scale_;
-  std::int64_t previous_ = 0;
-};
-
-void write_vehicle(Writer& w, const VehicleAtT0& v) {
+void write_vehicle(GridWriter& w, const VehicleAtT0& v) {
   w.string(v.track_token);
   w.string(v.sumo_type);
   w.string(v.lane_id);
@@ -224,7 +103,7 @@ VehicleAtT0 read_vehicle(Reader& r, std::uint64_t version) {
   return v;
 }
 
-void write_pedestrian(Writer& w, const PedestrianAtT0& p) {
+void write_pedestrian(GridWriter& w, const PedestrianAtT0& p) {
   w.string(p.track_token);
   w.string(p.sumo_type);
   w.string(p.edge_id);
@@ -259,7 +138,7 @@ double quantise_heading(double h) {
 }  // namespace
 
 std::string encode_scene(const Scene& scene) {
-  Writer w;
+  GridWriter w;
   for (const char c : kMagic) w.byte(static_cast<std::uint8_t>(c));
   w.varint(kSceneCodecVersion);
   w.string(scene.token);
@@ -268,19 +147,7 @@ std::string encode_scene(const Scene& scene) {
   w.string(scene.ego_vehicle_id);
   w.signed_varint(scene.t0_us);
   w.byte(static_cast<std::uint8_t>(scene.driving_command));
-  {
-    ChannelWriter x(w, kPositionScale), y(w, kPositionScale), h(w, kHeadingScale);
-    ChannelWriter vx(w, kRateScale), vy(w, kRateScale), ax(w, kRateScale), ay(w, kRateScale);
-    for (const EgoSample& e : scene.ego) {
-      x.put(e.x);
-      y.put(e.y);
-      h.put(e.heading);
-      vx.put(e.vx);
-      vy.put(e.vy);
-      ax.put(e.ax);
-      ay.put(e.ay);
-    }
-  }
+  write_ego_samples(w, scene.ego);
   w.varint(scene.objects.size());
   for (const ObjectTrack& track : scene.objects) {
     w.string(track.token);
@@ -291,16 +158,7 @@ std::string encode_scene(const Scene& scene) {
     std::array<bool, kNumSamples> present{};
     for (std::size_t i = 0; i < kNumSamples; ++i) present[i] = track.samples[i].present;
     w.bits(present);
-    ChannelWriter x(w, kPositionScale), y(w, kPositionScale), h(w, kHeadingScale);
-    ChannelWriter vx(w, kRateScale), vy(w, kRateScale);
-    for (const ObjectSample& s : track.samples) {
-      if (!s.present) continue;
-      x.put(s.x);
-      y.put(s.y);
-      h.put(s.heading);
-      vx.put(s.vx);
-      vy.put(s.vy);
-    }
+    write_object_samples(w, track.samples);
   }
   w.varint(scene.traffic_lights.size());
   for (const TrafficLightTrack& tl : scene.traffic_lights) {
@@ -343,19 +201,7 @@ Scene decode_scene(std::string_view bytes, const std::string& context) {
   const std::uint8_t command = r.byte();
   if (command > static_cast<std::uint8_t>(DrivingCommand::kUnknown)) r.fail("bad driving command");
   scene.driving_command = static_cast<DrivingCommand>(command);
-  {
-    ChannelReader x(r, kPositionScale), y(r, kPositionScale), h(r, kHeadingScale);
-    ChannelReader vx(r, kRateScale), vy(r, kRateScale), ax(r, kRateScale), ay(r, kRateScale);
-    for (EgoSample& e : scene.ego) {
-      e.x = x.get();
-      e.y = y.get();
-      e.heading = h.get();
-      e.vx = vx.get();
-      e.vy = vy.get();
-      e.ax = ax.get();
-      e.ay = ay.get();
-    }
-  }
+  read_ego_samples(r, scene.ego);
   scene.objects.resize(r.count("object"));
   for (ObjectTrack& track : scene.objects) {
     track.token = r.string();
@@ -366,18 +212,8 @@ Scene decode_scene(std::string_view bytes, const std::string& context) {
     track.width = r.raw_double();
     track.height = r.raw_double();
     const auto present = r.bits();
-    ChannelReader x(r, kPositionScale), y(r, kPositionScale), h(r, kHeadingScale);
-    ChannelReader vx(r, kRateScale), vy(r, kRateScale);
-    for (std::size_t i = 0; i < kNumSamples; ++i) {
-      ObjectSample& s = track.samples[i];
-      if (!present[i]) continue;
-      s.present = true;
-      s.x = x.get();
-      s.y = y.get();
-      s.heading = h.get();
-      s.vx = vx.get();
-      s.vy = vy.get();
-    }
+    for (std::size_t i = 0; i < kNumSamples; ++i) track.samples[i].present = present[i];
+    read_object_samples(r, track.samples);
   }
   scene.traffic_lights.resize(r.count("traffic light"));
   for (TrafficLightTrack& tl : scene.traffic_lights) {

@@ -14,24 +14,14 @@
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 
+#include "sqlite_file.h"
+
 namespace s2sim::scenarios {
 namespace {
 
 // 'S2SS' in SQLite's application_id header field: tells our files from other SQLite files.
 constexpr std::int32_t kApplicationId = 0x53325353;
 constexpr int kEncodingDeflatedScene = 1;
-
-std::string compress_bytes(std::string_view raw) {
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::string out(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
-                reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
-                6) != Z_OK) {
-    throw std::runtime_error("zlib compression failed");
-  }
-  out.resize(size);
-  return out;
-}
 
 std::string decompress_bytes(const void* data, std::size_t size, std::size_t raw_size,
                              const std::string& context) {
@@ -44,61 +34,6 @@ std::string decompress_bytes(const void* data, std::size_t size, std::size_t raw
     throw InputError(context + ": damaged scene data (decompression failed)");
   }
   return out;
-}
-
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql, const std::string& path) : path_(path) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw InputError(path + ": " + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  sqlite3_stmt* get() { return stmt_; }
-  // SQLITE_ROW -> true, SQLITE_DONE -> false, anything else throws.
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw InputError(path_ + ": " + sqlite3_errmsg(sqlite3_db_handle(stmt_)));
-  }
-  void bind(int i, std::string_view s) {
-    sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
-  }
-  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
-  void bind(int i, double v) { sqlite3_bind_double(stmt_, i, v); }
-  void bind_blob(int i, std::string_view b) {
-    sqlite3_bind_blob(stmt_, i, b.data(), static_cast<int>(b.size()), SQLITE_TRANSIENT);
-  }
-  std::string text(int col) {
-    const auto* p = sqlite3_column_text(stmt_, col);
-    return p ? std::string(reinterpret_cast<const char*>(p),
-                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
-             : std::string();
-  }
-  std::int64_t integer(int col) { return sqlite3_column_int64(stmt_, col); }
-  double real(int col) { return sqlite3_column_double(stmt_, col); }
-
- private:
-  sqlite3_stmt* stmt_ = nullptr;
-  const std::string& path_;
-};
-
-void exec(sqlite3* db, const char* sql, const std::string& path) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : sqlite3_errmsg(db);
-    sqlite3_free(err);
-    throw InputError(path + ": " + msg);
-  }
-}
-
-std::int64_t pragma_int(sqlite3* db, const char* pragma, const std::string& path) {
-  Statement st(db, pragma, path);
-  if (!st.step()) return 0;
-  return st.integer(0);
 }
 
 constexpr const char* kSummaryColumns =
@@ -185,13 +120,7 @@ SceneStore SceneStore::open(const std::string& path) {
   }
   if (user_version < 1) throw InputError(path + ": scene store without a schema version");
 
-  std::map<std::string, std::string> meta;
-  try {
-    Statement st(db, "SELECT key, value FROM meta", path);
-    while (st.step()) meta[st.text(0)] = st.text(1);
-  } catch (const InputError& e) {
-    throw InputError(path + ": damaged scene store (meta table: " + e.what() + ")");
-  }
+  const std::map<std::string, std::string> meta = read_meta(db, path, "scene store");
   const auto get = [&](const char* key) {
     const auto it = meta.find(key);
     if (it == meta.end())
@@ -394,7 +323,7 @@ void SceneStoreWriter::add_encoded(const Scene& scene, std::string_view encoded)
   st.bind(9, sim::sha256_hex(encoded));
   st.bind(10, std::int64_t{kEncodingDeflatedScene});
   st.bind(11, static_cast<std::int64_t>(encoded.size()));
-  st.bind_blob(12, compress_bytes(encoded));
+  st.bind_blob(12, deflate_bytes(encoded));
   if (sqlite3_step(st.get()) != SQLITE_DONE) {
     const int code = sqlite3_extended_errcode(impl_->db);
     if (code == SQLITE_CONSTRAINT_PRIMARYKEY) {
