@@ -30,11 +30,14 @@ s2sim_precompiled_headers(s2sim_test_pch PRIVATE <gtest/gtest.h> <nlohmann/json.
 # Labels: "slow" marks end-to-end tests that CI runs only in the Release pass.
 function(s2sim_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  # The sanitizer pass leaves slow tests out (scripts/test.sh), so its tree does not build them.
-  if(S2SIM_SANITIZE AND "slow" IN_LIST ARG_LABELS)
-    return()
-  endif()
   add_executable(${name} ${ARG_SOURCES})
+  # The sanitizer pass leaves slow tests out (scripts/test.sh), so its tree does not build them
+  # (`cmake --build build-sanitize --target NAME` still can) and ctest skips them unbuilt.
+  set(optional 0)
+  if(S2SIM_SANITIZE AND "slow" IN_LIST ARG_LABELS)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    set(optional 1)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE ${S2SIM_TEST_DEFINITIONS})
@@ -50,6 +53,7 @@ function(s2sim_test name)
   file(GENERATE OUTPUT "${include_file}" CONTENT
 "set(S2SIM_SUITES_EXE [==[$<TARGET_FILE:${name}>]==])
 set(S2SIM_SUITES_TARGET [==[${name}]==])
+set(S2SIM_SUITES_OPTIONAL ${optional})
 set(S2SIM_SUITES_LABELS [==[${labels}]==])
 set(S2SIM_SUITES_TIMEOUT 900)
 set(S2SIM_SUITES_WORKDIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])

@@ -4,10 +4,13 @@
 # server) then runs once, not once per case, which under ASan was half of the sanitizer pass.
 # The list is cached beside the executable and redone when the executable is newer.
 #
-# In: S2SIM_SUITES_EXE, S2SIM_SUITES_TARGET, S2SIM_SUITES_LABELS, S2SIM_SUITES_TIMEOUT,
-#     S2SIM_SUITES_WORKDIR, S2SIM_SUITES_CACHE.
+# In: S2SIM_SUITES_EXE, S2SIM_SUITES_TARGET, S2SIM_SUITES_OPTIONAL, S2SIM_SUITES_LABELS,
+#     S2SIM_SUITES_TIMEOUT, S2SIM_SUITES_WORKDIR, S2SIM_SUITES_CACHE.
 
 if(NOT EXISTS "${S2SIM_SUITES_EXE}")
+  if(S2SIM_SUITES_OPTIONAL)  # a slow test the sanitizer tree does not build
+    return()
+  endif()
   add_test("${S2SIM_SUITES_TARGET}_NOT_BUILT" "${S2SIM_SUITES_TARGET}_NOT_BUILT")
   return()
 endif()
