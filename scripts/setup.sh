@@ -56,7 +56,9 @@ mkdir -p "$CCACHE_DIR"
 jobs="$(nproc)"
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
-if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+# Configure a new tree, and one whose configure did not finish (a cache but no build files).
+if [ ! -f "$build_dir/CMakeCache.txt" ] ||
+  { [ ! -f "$build_dir/build.ninja" ] && [ ! -f "$build_dir/Makefile" ]; }; then
   cmake -S . -B "$build_dir" "${generator[@]}" "${cmake_args[@]}" >/dev/null
 fi
 echo "setup: building $build_dir/ ($jobs jobs)"
