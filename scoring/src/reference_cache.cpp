@@ -8,10 +8,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <type_traits>
 
 #include <s2sim/maps/map_store.h>
 #include <s2sim/sim/atomic_file.h>
+#include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/version.h>
@@ -31,48 +31,7 @@ const char* version_name(ScorerVersion v) {
   return v == ScorerVersion::kNavsimV2 ? "v2" : "v1";
 }
 
-template <typename T>
-void put(std::string& out, const T& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-void put_str(std::string& out, std::string_view s) {
-  put(out, static_cast<std::uint32_t>(s.size()));
-  out += s;
-}
-
-class Reader {
- public:
-  explicit Reader(std::string_view in) : in_(in) {}
-  bool ok() const { return ok_; }
-  bool at_end() const { return pos_ == in_.size(); }
-  template <typename T>
-  T get() {
-    T v{};
-    if (!ok_ || in_.size() - pos_ < sizeof v) {
-      ok_ = false;
-      return v;
-    }
-    std::memcpy(&v, in_.data() + pos_, sizeof v);
-    pos_ += sizeof v;
-    return v;
-  }
-  std::string str() {
-    const auto n = get<std::uint32_t>();
-    if (!ok_ || in_.size() - pos_ < n) {
-      ok_ = false;
-      return {};
-    }
-    std::string s(in_.substr(pos_, n));
-    pos_ += n;
-    return s;
-  }
-
- private:
-  std::string_view in_;
-  std::size_t pos_ = 0;
-  bool ok_ = true;
-};
+using Reader = sim::BinaryReader;
 
 std::array<std::uint8_t, 32> checksum_of(std::string_view payload) {
   sim::Sha256 h;
@@ -105,18 +64,20 @@ std::string reference_key_text(const ReferenceKey& key) {
 std::string serialize_references(
     std::string_view key_text,
     const std::map<std::string, std::vector<sim::Pose2>, std::less<>>& trajectories) {
-  std::string payload;
-  put_str(payload, key_text);
-  put(payload, static_cast<std::uint32_t>(trajectories.size()));
+  sim::BinaryWriter body;
+  body.str(key_text);
+  body.pod(static_cast<std::uint32_t>(trajectories.size()));
   for (const auto& [token, poses] : trajectories) {
-    put_str(payload, token);
-    put(payload, static_cast<std::uint32_t>(poses.size()));
-    for (const sim::Pose2& p : poses) put(payload, p.x), put(payload, p.y), put(payload, p.heading);
+    body.str(token);
+    body.pod(static_cast<std::uint32_t>(poses.size()));
+    for (const sim::Pose2& p : poses) body.pod(p.x), body.pod(p.y), body.pod(p.heading);
   }
-  std::string out(kMagic, sizeof kMagic);
-  put(out, kFormatVersion);
-  put(out, static_cast<std::uint64_t>(payload.size()));
-  for (const std::uint8_t b : checksum_of(payload)) put(out, b);
+  const std::string payload = body.take();
+  sim::BinaryWriter header;
+  header.pod(kFormatVersion);
+  header.pod(static_cast<std::uint64_t>(payload.size()));
+  for (const std::uint8_t b : checksum_of(payload)) header.pod(b);
+  const std::string out = std::string(kMagic, sizeof kMagic) + header.take();
   return out + payload;
 }
 
@@ -126,10 +87,10 @@ ReadReferences deserialize_references(std::string_view bytes) {
     return out;
   }
   Reader h(bytes.substr(sizeof kMagic, kHeaderBytes - sizeof kMagic));
-  const auto version = h.get<std::uint32_t>();
-  const auto size = h.get<std::uint64_t>();
+  const auto version = h.pod<std::uint32_t>();
+  const auto size = h.pod<std::uint64_t>();
   std::array<std::uint8_t, 32> checksum{};
-  for (std::uint8_t& b : checksum) b = h.get<std::uint8_t>();
+  for (std::uint8_t& b : checksum) b = h.pod<std::uint8_t>();
   const std::string_view payload = bytes.substr(kHeaderBytes);
   if (version != kFormatVersion || size != payload.size() || checksum_of(payload) != checksum) {
     return out;
@@ -137,14 +98,14 @@ ReadReferences deserialize_references(std::string_view bytes) {
   Reader r(payload);
   ReadReferences read;
   read.key_text = r.str();
-  const auto count = r.get<std::uint32_t>();
+  const auto count = r.pod<std::uint32_t>();
   for (std::uint32_t i = 0; i < count && r.ok(); ++i) {
     std::string token = r.str();
-    const auto n = r.get<std::uint32_t>();
+    const auto n = r.pod<std::uint32_t>();
     if (n == 0 || n > kMaxPoses) return out;
     std::vector<sim::Pose2> poses(n);
     for (sim::Pose2& p : poses) {
-      p.x = r.get<double>(), p.y = r.get<double>(), p.heading = r.get<double>();
+      p.x = r.pod<double>(), p.y = r.pod<double>(), p.heading = r.pod<double>();
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading)) return out;
     }
     if (!read.trajectories.emplace(std::move(token), std::move(poses)).second) return out;
