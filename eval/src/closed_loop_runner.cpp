@@ -180,20 +180,7 @@ class ClosedLoopRunner final : public SceneRunner {
   ordered_json manifest_sections() const override {
     const policy::PolicyInfo& info = policy_->info();
     ordered_json m;
-    m["policy"] = {{"spec", o_.run.policy},           {"name", info.name},
-                   {"source", info.source},           {"config", setup_.config},
-                   {"abi_version", info.abi_version}, {"inputs", info.inputs},
-                   {"thread_safe", info.thread_safe}};
-    if (info.remote) {
-      const policy::RemotePolicyInfo& r = *info.remote;
-      m["policy"]["remote"] = {
-          {"protocol", r.protocol},
-          {"address_kind", r.address_kind},
-          {"server_command", r.server_command},
-          {"isolated", r.isolated},
-          {"max_batch", r.max_batch},
-          {"checkpoint", {{"path", r.checkpoint_path}, {"sha256", r.checkpoint_sha256}}}};
-    }
+    m["policy"] = policy_manifest(o_.run.policy, setup_, info);
     const double source_horizon_s = episodes_ ? episodes_->metadata().horizon_s : kSceneLogHorizonS;
     m["closed_loop"] = {
         {"agents", std::string(agents_mode_name(o_.agents))},

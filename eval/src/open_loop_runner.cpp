@@ -45,25 +45,7 @@ class OpenLoopRunner final : public SceneRunner {
   ordered_json manifest_sections() const override {
     const policy::PolicyInfo& info = policy_->info();
     ordered_json m;
-    m["policy"] = {{"spec", o_.policy},
-                   {"name", info.name},
-                   {"source", info.source},
-                   {"config", setup_.config},
-                   {"abi_version", info.abi_version},
-                   {"inputs", info.inputs},
-                   {"thread_safe", info.thread_safe}};
-    // Only remote and isolated policies have this part, so other runs keep their manifests. The
-    // address is left out: a resumed run may reach the same server somewhere else.
-    if (info.remote) {
-      const policy::RemotePolicyInfo& r = *info.remote;
-      m["policy"]["remote"] = {
-          {"protocol", r.protocol},
-          {"address_kind", r.address_kind},
-          {"server_command", r.server_command},
-          {"isolated", r.isolated},
-          {"max_batch", r.max_batch},
-          {"checkpoint", {{"path", r.checkpoint_path}, {"sha256", r.checkpoint_sha256}}}};
-    }
+    m["policy"] = policy_manifest(o_.policy, setup_, info);
     m["trajectory_sampling"] = {{"num_poses", o_.sampling.num_poses},
                                 {"interval_s", o_.sampling.interval_s}};
     m["plan_timeout_s"] = o_.plan_timeout_s;

@@ -117,6 +117,27 @@ void without_isolation(ordered_json& m) {
 
 }  // namespace
 
+ordered_json policy_manifest(const std::string& spec, const PolicySetup& setup,
+                             const PolicyInfo& info) {
+  ordered_json m = {{"spec", spec},
+                    {"name", info.name},
+                    {"source", info.source},
+                    {"config", setup.config},
+                    {"abi_version", info.abi_version},
+                    {"inputs", info.inputs},
+                    {"thread_safe", info.thread_safe}};
+  if (info.remote) {
+    const RemotePolicyInfo& r = *info.remote;
+    m["remote"] = {{"protocol", r.protocol},
+                   {"address_kind", r.address_kind},
+                   {"server_command", r.server_command},
+                   {"isolated", r.isolated},
+                   {"max_batch", r.max_batch},
+                   {"checkpoint", {{"path", r.checkpoint_path}, {"sha256", r.checkpoint_sha256}}}};
+  }
+  return m;
+}
+
 void ignore_isolation(ordered_json& run, ordered_json& now) {
   if (!isolated(run) && !isolated(now)) return;
   without_isolation(run);

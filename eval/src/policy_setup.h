@@ -43,6 +43,12 @@ struct PolicySetup {
 // Throws InputError for an unknown policy or options that do not go together.
 PolicySetup policy_setup(const EvaluationOptions& options);
 
+// The manifest's "policy" section of a run of `spec`: what it is, its config, and for remote and
+// isolated policies how it was reached (only those have that part, so other runs keep their
+// manifests; the address is left out: a resumed run may reach the same server elsewhere).
+nlohmann::ordered_json policy_manifest(const std::string& spec, const PolicySetup& setup,
+                                       const policy::PolicyInfo& info);
+
 // The manifests as --resume compares them: `--isolate` runs the same policy (policy.spec) in a
 // child process, with the same numbers, so a run may be resumed with it switched on (the cure
 // for a plugin that ended the run by exiting) or off. Only what says how it was run is left out
