@@ -80,6 +80,33 @@ class EvalCli : public ::testing::Test {
   static std::string plugin(const char* name) {
     return std::string(S2SIM_TEST_PLUGIN_DIR) + "/lib" + name + ".so";
   }
+  // Starts `eval --policy POLICY --out DIR` and kills it (SIGKILL: no clean-up) once its journal
+  // holds `lines` scenes. Returns the scenes journaled; -1 if the run ended before the kill.
+  static int kill_after_journaled(const std::string& policy, const fs::path& out, std::size_t lines,
+                                  std::chrono::milliseconds poll) {
+    const pid_t pid = ::fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+      ::setpgid(0, 0);
+      const std::string c = "exec env " + environment() + " " + s2sim::cli_test::s2sim_binary() +
+                            " eval --split " + store() + " --policy " + policy + " --out " +
+                            out.string() + " --progress none >/dev/null 2>&1";
+      ::execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::size_t done = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string journal = read(out / "journal.jsonl");
+      done = static_cast<std::size_t>(std::count(journal.begin(), journal.end(), '\n'));
+      if (done >= lines) break;
+      std::this_thread::sleep_for(poll);
+    }
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) ? static_cast<int>(done) : -1;
+  }
   static fs::path* dir_;
   static Result* generate_;
 };
@@ -167,30 +194,9 @@ TEST_F(EvalCli, AKilledRunResumesToTheFilesOfAnUninterruptedOne) {
   ASSERT_EQ(eval(policy, "full").exit_code, 0);
 
   const fs::path cut = *dir_ / "cut";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string c = "exec env " + environment() + " " + s2sim::cli_test::s2sim_binary() +
-                          " eval --split " + store() + " --policy " + policy + " --out " +
-                          cut.string() + " --progress none >/dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Kill it (SIGKILL: no clean-up) once a few scenes are in the journal.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  std::size_t done = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string journal = read(cut / "journal.jsonl");
-    done = static_cast<std::size_t>(std::count(journal.begin(), journal.end(), '\n'));
-    if (done >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
-  ASSERT_GE(done, 3u);
+  const int done = kill_after_journaled(policy, cut, 3, std::chrono::milliseconds(20));
+  ASSERT_NE(done, -1) << "the run finished before it was killed";
+  ASSERT_GE(done, 3);
 
   const Result again = eval(policy, "cut");
   EXPECT_NE(again.exit_code, 0);  // an existing run folder needs --resume
@@ -296,29 +302,9 @@ TEST_F(EvalCli, ClosedLoopKilledRunResumesToTheSameFiles) {
   ASSERT_EQ(eval(policy, "clfull").exit_code, 0);
 
   const fs::path cut = *dir_ / "clcut";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string c = "exec env " + environment() + " " + s2sim::cli_test::s2sim_binary() +
-                          " eval --split " + store() + " --policy " + policy + " --out " +
-                          cut.string() + " --progress none >/dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  std::size_t done = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string journal = read(cut / "journal.jsonl");
-    done = static_cast<std::size_t>(std::count(journal.begin(), journal.end(), '\n'));
-    if (done >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
-  ASSERT_GE(done, 3u);
+  const int done = kill_after_journaled(policy, cut, 3, std::chrono::milliseconds(10));
+  ASSERT_NE(done, -1) << "the run finished before it was killed";
+  ASSERT_GE(done, 3);
 
   const Result resumed = eval(policy, "clcut", "--resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
