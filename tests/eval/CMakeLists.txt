@@ -5,5 +5,6 @@ s2sim_test(test_eval
     open_loop_test.cpp
     score_table_test.cpp
     shard_test.cpp
+    ../scenarios/test_scenes.cpp
   LIBS s2sim_eval)
 add_dependencies(test_eval example_constant_velocity misbehaving)

@@ -17,25 +17,15 @@
 #include <s2sim/scenarios/scene_store.h>
 #include <s2sim/sim/input_error.h>
 
+#include "../scenarios/test_scenes.h"
+
 namespace s2sim::eval {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-struct TempDir {
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "s2sim-run-folder-XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return path + "/" + name; }
-  std::string path;
-};
+using scenarios::testing::TempDir;
 
 std::string read(const std::string& path) {
   std::ifstream in(path);
