@@ -225,7 +225,8 @@ void add_eval_command(CLI::App& app) {
                   "open-loop (default: one plan per scene, NAVSIM) or closed-loop (re-planning "
                   "episodes; docs/closed_loop.md)");
   const auto closed_loop_given = [a](const std::string&) { a->closed_loop_option = true; };
-  cmd->add_option("--agents", a->agents, "Closed loop: background agents, log (default) or idm")
+  cmd->add_option("--agents", a->agents,
+                  "Closed loop: background agents, log (default), idm or sumo")
       ->each(closed_loop_given);
   cmd->add_option("--horizon", a->horizon_s,
                   "Closed loop: episode length in seconds, cut to the log (default 15)")

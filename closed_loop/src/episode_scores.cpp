@@ -162,13 +162,12 @@ scoring::SubScores closed_loop_pdms(const scoring::ProposalMetrics& agent,
   return scoring::sub_scores(v1, agent, scoring::normalised_progress(v1, pair)[1]);
 }
 
-scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, AgentsMode mode,
+scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, BackgroundAgents& agents,
                                               const EpisodeSettings& settings,
                                               const EpisodeScoringInputs& inputs) {
   policy::PolicyConfig config = policy::PolicyConfig::parse({}, "pdm_closed");
   const auto pdm_closed = policy::make_builtin_policy("pdm_closed", config);
-  const auto agents = make_background_agents(mode, *world.log, *world.map);
-  const Episode episode = run_episode(world, *pdm_closed, *agents, settings);
+  const Episode episode = run_episode(world, *pdm_closed, agents, settings);
   return score_episode(episode, inputs).pdms_metrics;
 }
 

@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,19 +45,31 @@ std::unique_ptr<BackgroundAgents> make_log_agents(const scenarios::EpisodeLog& l
 }
 
 std::string_view agents_mode_name(AgentsMode mode) {
-  return mode == AgentsMode::kLog ? "log" : "idm";
+  switch (mode) {
+    case AgentsMode::kLog:
+      return "log";
+    case AgentsMode::kIdm:
+      return "idm";
+    case AgentsMode::kSumo:
+      return "sumo";
+  }
+  return "?";
 }
 
 AgentsMode parse_agents_mode(std::string_view name) {
   if (name == "log") return AgentsMode::kLog;
   if (name == "idm") return AgentsMode::kIdm;
-  throw InputError("--agents: '" + std::string(name) + "' is not one of log, idm");
+  if (name == "sumo") return AgentsMode::kSumo;
+  throw InputError("--agents: '" + std::string(name) + "' is not one of log, idm, sumo");
 }
 
 std::unique_ptr<BackgroundAgents> make_background_agents(AgentsMode mode,
                                                          const scenarios::EpisodeLog& log,
                                                          const maps::Map& map) {
   if (mode == AgentsMode::kLog) return make_log_agents(log);
+  if (mode == AgentsMode::kSumo) {
+    throw std::invalid_argument("make_background_agents: sumo agents come from make_sumo_agents");
+  }
   return make_idm_agents(log, map, ego_state_of_sample(log.ego.at(scenarios::kCurrentSample)));
 }
 

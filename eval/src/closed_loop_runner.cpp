@@ -10,9 +10,11 @@
 #include <memory>
 
 #include <s2sim/closed_loop/episode_scores.h>
+#include <s2sim/closed_loop/sumo_agent_pool.h>
 #include <s2sim/eval/closed_loop_eval.h>
 #include <s2sim/policy/observation_builder.h>
 #include <s2sim/scenarios/episode_store.h>
+#include <s2sim/scenarios/split_definition.h>
 #include <s2sim/scenarios/sumo_session.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/sim/atomic_file.h>
@@ -171,6 +173,7 @@ class ClosedLoopRunner final : public SceneRunner {
       throw InputError("policy '" + policy_->info().name + "' " + missing);
     }
     sensors_ = sensor_setup(o_.run.rig, o_.run.distortion, policy_->info());
+    if (o_.agents == AgentsMode::kSumo) load_log_specs(store.metadata());
   }
 
   ordered_json scorer_manifest() const override {
@@ -217,6 +220,8 @@ class ClosedLoopRunner final : public SceneRunner {
     setup_.events->attach(log);
     maps_by_name_ = load_maps(maps_, *scenes_, jobs, &log);
     fs::create_directories(fs::path(o_.run.run_dir) / "episodes");
+    // Forked now, before the scenes' threads run, with the maps loaded for the workers to share.
+    if (o_.agents == AgentsMode::kSumo) sumo_ = std::make_unique<SumoAgentPool>(jobs, sumo_world());
   }
 
   SceneOutcome run_scene(std::size_t i) override {
@@ -234,16 +239,19 @@ class ClosedLoopRunner final : public SceneRunner {
       const scoring::PreparedScene prepared =
           scoring::prepare_scene(scene, map, scoring::ScorerVersion::kNavsimV1);
       const EpisodeScoringInputs inputs{&map, &log, &prepared};
-      auto agents = make_background_agents(o_.agents, log, map);
+      const auto make_agents = [&] {
+        return o_.agents == AgentsMode::kSumo ? sumo_->agents_for(scene, episodes_ ? &log : nullptr)
+                                              : make_background_agents(o_.agents, log, map);
+      };
       GuardedAsPolicy policy(*policy_);
       const auto started = std::chrono::steady_clock::now();
-      Episode episode = run_episode(world, policy, *agents, settings);
+      Episode episode = run_episode(world, policy, *make_agents(), settings);
       row.plan_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const EpisodeScores scores = score_episode(episode, inputs);
       episode.infractions = scores.infractions;
       const scoring::ProposalMetrics reference =
-          pdm_closed_reference(world, o_.agents, settings, inputs);
+          pdm_closed_reference(world, *make_agents(), settings, inputs);
       const scoring::SubScores pdms = closed_loop_pdms(scores.pdms_metrics, &reference);
       row.values = closed_loop_values(scores, pdms);
       row.valid = true;
@@ -286,6 +294,54 @@ class ClosedLoopRunner final : public SceneRunner {
   }
 
  private:
+  // Sumo agents restore a scene's SUMO state from its log's configuration, which the split
+  // definition the scenes were generated from regenerates: the SPLIT argument when it is a
+  // .yaml, else <name>.yaml beside the store, else the bundled scenarios/splits/<name>.yaml; the
+  // first whose definition hash is the store's.
+  void load_log_specs(const scenarios::StoreMetadata& store) {
+    std::vector<std::string> candidates;
+    if (o_.run.split_label.ends_with(".yaml")) candidates.push_back(o_.run.split_label);
+    candidates.push_back(
+        (fs::path(o_.run.store_path).parent_path() / (store.split_name + ".yaml")).string());
+    candidates.push_back(scenarios::split_definition_file(store.split_name));
+    std::string tried;
+    for (const std::string& file : candidates) {
+      if (!fs::exists(file)) continue;
+      const scenarios::SplitDefinition definition = scenarios::load_split_definition(file);
+      if (definition.definition_hash == store.definition_hash) {
+        for (const scenarios::LogSpec& spec : definition.logs) log_specs_.emplace(spec.name, spec);
+        return;
+      }
+      tried += (tried.empty() ? "" : ", ") + file + " (definition hash " +
+               definition.definition_hash.substr(0, 16) + "…)";
+    }
+    throw InputError("--agents sumo: " + o_.run.store_path +
+                     " was generated from a split definition '" + store.split_name + "' (hash " +
+                     store.definition_hash.substr(0, 16) + "…) that is not here" +
+                     (tried.empty() ? "" : "; found only " + tried) +
+                     ": sumo agents regenerate the scenes' SUMO traffic from it; give its .yaml "
+                     "as --split or put it beside the store");
+  }
+
+  // Runs in a worker: the scene's map (loaded before the fork) and its log's configuration,
+  // made once per log and worker.
+  SumoWorldLookup sumo_world() const {
+    auto configs = std::make_shared<std::map<std::string, SumoAgentsConfig>>();
+    return [this, configs](const scenarios::Scene& scene) {
+      const maps::Map& map = maps_by_name_.at(scene.map_name);
+      auto it = configs->find(scene.log_name);
+      if (it == configs->end()) {
+        const auto spec = log_specs_.find(scene.log_name);
+        if (spec == log_specs_.end()) {
+          throw InputError("scene " + scene.token + ": its log " + scene.log_name +
+                           " is not in the split definition, so sumo agents cannot restore it");
+        }
+        it = configs->emplace(scene.log_name, sumo_agents_config(spec->second, map)).first;
+      }
+      return SumoEpisodeWorld{&map, &it->second};
+    };
+  }
+
   SceneRow blank_row(const scenarios::SceneSummary& s) const {
     SceneRow row;
     row.token = s.token;
@@ -317,6 +373,8 @@ class ClosedLoopRunner final : public SceneRunner {
   SensorSetup sensors_;
   scoring::SceneMaps maps_;
   SceneMapTable maps_by_name_;
+  std::map<std::string, scenarios::LogSpec> log_specs_;
+  std::unique_ptr<SumoAgentPool> sumo_;  // --agents sumo
 };
 
 }  // namespace

@@ -4,10 +4,13 @@
 // byte, and a run killed with SIGKILL resumes to the files of an uninterrupted run.
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -275,6 +278,79 @@ TEST_F(EvalCli, ClosedLoopOneAndTwoJobsWriteTheSameBytes) {
       json::parse(read(*dir_ / "clj1" / "episodes" / (csv_rows(one)[1][1] + ".json")));
   EXPECT_EQ(episode["ego"].size(), 31u);
   EXPECT_EQ(episode["plans"].size(), 3u);
+}
+
+// --agents sumo: every episode's SUMO in a worker process, the split's definition (tiny.yaml beside
+// the store) regenerating the logs' traffic. The same bytes with one or two workers, and at t0
+// the agents are where the log has them.
+TEST_F(EvalCli, ClosedLoopSumoAgentsRunInWorkerProcesses) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const std::string mode = "--mode closed-loop --agents sumo --horizon 3 --replan 1 ";
+  const Result one = eval("constant_velocity", "cls1", mode + "--jobs 1");
+  ASSERT_EQ(one.exit_code, 0) << one.out << one.err;
+  EXPECT_NE(one.out.find("closed-loop (sumo agents)"), std::string::npos) << one.out;
+  ASSERT_EQ(eval("constant_velocity", "cls2", mode + "--jobs 2").exit_code, 0);
+  const std::string scores = read(*dir_ / "cls1" / "scores.csv");
+  EXPECT_EQ(scores, read(*dir_ / "cls2" / "scores.csv"));
+  const json manifest = json::parse(read(*dir_ / "cls1" / "manifest.json"));
+  EXPECT_EQ(manifest["closed_loop"]["agents"], "sumo");
+  ASSERT_EQ(eval("constant_velocity", "cll", "--mode closed-loop --horizon 3 --replan 1").exit_code,
+            0);
+  std::size_t episodes = 0, compared = 0, moved = 0;
+  for (const auto& e : fs::directory_iterator(*dir_ / "cls1" / "episodes")) {
+    const std::string bytes = read(e.path());
+    EXPECT_EQ(bytes, read(*dir_ / "cls2" / "episodes" / e.path().filename())) << e.path();
+    const json sumo = json::parse(bytes);
+    const json log = json::parse(read(*dir_ / "cll" / "episodes" / e.path().filename()));
+    EXPECT_EQ(sumo["agents"].size(), 31u);
+    // [track, x, y, heading, vx, vy] at t0: restored to within a lane width (the scene keeps the
+    // lane and the position along it, not the sublane model's lateral offset: a bus changing
+    // lanes is 1.8 m off), and after 3 s driven by SUMO, not replayed.
+    std::map<int, std::vector<double>> at_t0, at_end;
+    for (const json& a : log["agents"][0]) at_t0[a[0].get<int>()] = a.get<std::vector<double>>();
+    for (const json& a : log["agents"][30]) at_end[a[0].get<int>()] = a.get<std::vector<double>>();
+    std::set<std::string> unrestored;  // moved or held, with the reason in the file
+    for (const json& u : sumo["unrestored_objects"])
+      unrestored.insert(u["token"].get<std::string>());
+    for (const json& a : sumo["agents"][0]) {
+      const auto it = at_t0.find(a[0].get<int>());
+      const json& track = sumo["agent_tracks"][a[0].get<std::size_t>()];
+      if (it == at_t0.end() || unrestored.count(track["token"].get<std::string>())) continue;
+      EXPECT_LT(std::hypot(a[1].get<double>() - it->second[1], a[2].get<double>() - it->second[2]),
+                3.5)
+          << e.path() << " track " << track.dump() << " " << a.dump() << " log "
+          << json(it->second).dump();
+      ++compared;
+    }
+    for (const json& a : sumo["agents"][30]) {
+      const auto it = at_end.find(a[0].get<int>());
+      if (it != at_end.end() &&
+          (a[1].get<double>() != it->second[1] || a[2].get<double>() != it->second[2])) {
+        ++moved;
+      }
+    }
+    ++episodes;
+  }
+  EXPECT_EQ(episodes + 2, csv_rows(scores).size());  // every scene valid: header and average
+  for (const auto& row : csv_rows(scores)) EXPECT_NE(row[2], "False") << row[1];
+  EXPECT_GT(compared, episodes);
+  EXPECT_GT(moved, 0u);
+}
+
+TEST_F(EvalCli, ClosedLoopSumoAgentsNeedTheSplitsDefinition) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const fs::path elsewhere = *dir_ / "no-definition";
+  fs::create_directories(elsewhere);
+  fs::copy_file(store(), elsewhere / "tiny.sqlite", fs::copy_options::overwrite_existing);
+  const Result r = run("eval --split " + (elsewhere / "tiny.sqlite").string() +
+                       " --policy constant_velocity --mode closed-loop --agents sumo --out " +
+                       (*dir_ / "cls-none").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--agents sumo: " + (elsewhere / "tiny.sqlite").string() +
+                       " was generated from a split definition 'tiny'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(*dir_ / "cls-none" / "scores.csv"));
 }
 
 TEST_F(EvalCli, ClosedLoopOptionsAreChecked) {

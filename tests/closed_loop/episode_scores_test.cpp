@@ -103,7 +103,7 @@ TEST(EpisodeScores, EpIsProgressRelativeToThePdmClosedEpisode) {
   const EpisodeWorld world{&e.scene, &e.log, &map};
   const EpisodeScoringInputs inputs{&map, &e.log, &prepared};
   const scoring::ProposalMetrics reference =
-      pdm_closed_reference(world, AgentsMode::kLog, {.horizon_s = 10.0}, inputs);
+      pdm_closed_reference(world, *make_log_agents(e.log), {.horizon_s = 10.0}, inputs);
   policy::PolicyConfig config = policy::PolicyConfig::parse({}, "constant_velocity");
   auto cv = policy::make_builtin_policy("constant_velocity", config);
   auto agents = make_background_agents(AgentsMode::kLog, e.log, map);
@@ -120,12 +120,17 @@ TEST(EpisodeScores, EpIsProgressRelativeToThePdmClosedEpisode) {
 TEST(EpisodeScores, AgentsModeNames) {
   EXPECT_EQ(parse_agents_mode("idm"), AgentsMode::kIdm);
   EXPECT_EQ(agents_mode_name(parse_agents_mode("log")), "log");
+  EXPECT_EQ(agents_mode_name(parse_agents_mode("sumo")), "sumo");
   try {
-    parse_agents_mode("sumo");
+    parse_agents_mode("carla");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "--agents: 'sumo' is not one of log, idm");
+    EXPECT_STREQ(e.what(), "--agents: 'carla' is not one of log, idm, sumo");
   }
+  EXPECT_THROW(
+      make_background_agents(AgentsMode::kSumo, test::straight_episode(50.0, 8.0, 10.0).log,
+                             test::straight_map()),
+      std::invalid_argument);
 }
 
 }  // namespace

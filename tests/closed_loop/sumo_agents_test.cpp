@@ -5,11 +5,15 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <s2sim/closed_loop/episode_runner.h>
 #include <s2sim/closed_loop/episode_scores.h>
 #include <s2sim/closed_loop/episode_view.h>
+#include <s2sim/closed_loop/sumo_agent_pool.h>
 #include <s2sim/closed_loop/sumo_agents.h>
+#include <s2sim/scenarios/scene_codec.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/sim/input_error.h>
 
@@ -283,6 +287,107 @@ TEST_F(SumoAgentsOnMinedScenes, RunTheSameEpisodeTheSameWay) {
       EXPECT_EQ(a.agents[k][j].vx_mps, b.agents[k][j].vx_mps);
     }
   }
+}
+
+void expect_same_agents(const Episode& a, const Episode& b) {
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (std::size_t k = 0; k < a.agents.size(); ++k) {
+    ASSERT_EQ(a.agents[k].size(), b.agents[k].size()) << k;
+    for (std::size_t j = 0; j < a.agents[k].size(); ++j) {
+      EXPECT_EQ(a.agents[k][j].track, b.agents[k][j].track);
+      EXPECT_EQ(a.agents[k][j].center_global.x, b.agents[k][j].center_global.x);
+      EXPECT_EQ(a.agents[k][j].center_global.y, b.agents[k][j].center_global.y);
+      EXPECT_EQ(a.agents[k][j].center_global.heading, b.agents[k][j].center_global.heading);
+      EXPECT_EQ(a.agents[k][j].vx_mps, b.agents[k][j].vx_mps);
+    }
+  }
+}
+
+// Worker processes give the episodes SUMO gives in this process, whichever worker runs which, and
+// the states a scene's store keeps (the pool sends scenes through the store's codec).
+TEST_F(SumoAgentsOnMinedScenes, PoolWorkersRunEpisodesAsThisProcessDoes) {
+  std::vector<scenarios::Scene> scenes;
+  for (std::size_t i = 1; i < scenes_->size() && scenes.size() < 3; i += 7) {
+    scenes.push_back((*scenes_)[i]);
+    scenarios::quantise_for_storage(scenes.back());
+  }
+  ASSERT_EQ(scenes.size(), 3u);
+  std::vector<Episode> in_process;
+  std::vector<std::vector<UnrestoredObject>> unrestored;
+  for (const scenarios::Scene& scene : scenes) {
+    const scenarios::EpisodeLog log = scenarios::episode_log_of_scene(scene);
+    SumoAgents agents(scene, log, map(), *config_);
+    unrestored.push_back(agents.unrestored());
+    auto policy = test::stop_policy();
+    in_process.push_back(run_episode({&scene, &log, &map()}, *policy, agents, {.horizon_s = 3.0}));
+  }
+  int lookups = 0;
+  SumoAgentPool pool(2, [&](const scenarios::Scene&) {
+    ++lookups;  // in the worker: the parent's count stays 0
+    return SumoEpisodeWorld{&map(), config_};
+  });
+  EXPECT_EQ(pool.processes(), 2);
+  // Twice each: a worker's second episode is as its first.
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const scenarios::EpisodeLog log = scenarios::episode_log_of_scene(scenes[i]);
+      auto agents = pool.agents_for(scenes[i], round == 0 ? nullptr : &log);
+      const std::vector<UnrestoredObject> lost = agents->unrestored();
+      ASSERT_EQ(lost.size(), unrestored[i].size());
+      for (std::size_t j = 0; j < lost.size(); ++j) {
+        EXPECT_EQ(lost[j].token, unrestored[i][j].token);
+        EXPECT_EQ(lost[j].reason, unrestored[i][j].reason);
+      }
+      auto policy = test::stop_policy();
+      const Episode e =
+          run_episode({&scenes[i], &log, &map()}, *policy, *agents, {.horizon_s = 3.0});
+      expect_same_agents(e, in_process[i]);
+    }
+  }
+  EXPECT_EQ(lookups, 0);
+}
+
+TEST(SumoAgentPool, InputErrorsOfAWorkerNameTheSceneAndTheWorkerGoesOn) {
+  test::TestEpisode bad = rear_end_episode();
+  bad.scene.ego_at_t0.sumo_type = "no_such_type";
+  const test::TestEpisode good = rear_end_episode();
+  const SumoAgentsConfig config = straight_config();
+  SumoAgentPool pool(1, [&](const scenarios::Scene&) {
+    return SumoEpisodeWorld{&test::straight_map(), &config};
+  });
+  try {
+    pool.agents_for(bad.scene, &bad.log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene 00112233445566aa: the ego cannot be injected"),
+              std::string::npos)
+        << e.what();
+  }
+  // The one worker is free again and runs the next episode: the follower stops behind the ego.
+  auto agents = pool.agents_for(good.scene, &good.log);
+  const StoppedEgoRun r =
+      run_stopped_ego(good.scene, good.log, test::straight_map(), *agents, 10.0);
+  EXPECT_FALSE(hit_by(r.scores, "follower"));
+  EXPECT_LT(find_agent(r.episode, 100, "follower")->vx_mps, 0.1);
+}
+
+TEST(SumoAgentPool, AWorkerThatDiesIsAnErrorNotAnInvalidScene) {
+  const test::TestEpisode e = rear_end_episode();
+  const SumoAgentsConfig config = straight_config();
+  SumoAgentPool pool(1, [&](const scenarios::Scene&) -> SumoEpisodeWorld {
+    ::raise(SIGKILL);
+    return {};
+  });
+  try {
+    pool.agents_for(e.scene, &e.log);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    FAIL() << "an InputError: " << error.what();
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "the sumo agents worker process died (signal 9)");
+  }
+  // The dead worker stays dead: no hang, the same error.
+  EXPECT_THROW(pool.agents_for(e.scene, &e.log), std::runtime_error);
 }
 
 }  // namespace

@@ -47,13 +47,15 @@ std::unique_ptr<BackgroundAgents> make_idm_agents(const scenarios::EpisodeLog& l
                                                   const maps::Map& map, const sim::EgoState& ego_t0,
                                                   const IdmAgentParameters& params = {});
 
-// "log" or "idm" (the names of --agents).
-enum class AgentsMode { kLog = 0, kIdm };
+// "log", "idm" or "sumo" (the names of --agents). Sumo agents need the scene and the log's SUMO
+// configuration, and a process of their own: sumo_agents.h, sumo_agent_pool.h.
+enum class AgentsMode { kLog = 0, kIdm, kSumo };
 std::string_view agents_mode_name(AgentsMode mode);
 // Throws s2sim::InputError naming the value and the choices.
 AgentsMode parse_agents_mode(std::string_view name);
 
-// The agents of `mode` for an episode on `log` whose ego starts at the log's t0 state.
+// The log or idm agents for an episode on `log` whose ego starts at the log's t0 state (throws
+// std::invalid_argument for kSumo).
 std::unique_ptr<BackgroundAgents> make_background_agents(AgentsMode mode,
                                                          const scenarios::EpisodeLog& log,
                                                          const maps::Map& map);

@@ -57,8 +57,9 @@ scoring::SubScores closed_loop_pdms(const scoring::ProposalMetrics& agent,
                                     const scoring::ProposalMetrics* reference);
 
 // The reference of closed-loop PDMS's EP: PDM-Closed (the built-in `pdm_closed`) run as the
-// policy of the same episode, with agents of `mode`, scored; its metrics before normalisation.
-scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, AgentsMode mode,
+// policy of the same episode with `agents` (fresh ones, of the episode's kind), scored; its
+// metrics before normalisation.
+scoring::ProposalMetrics pdm_closed_reference(const EpisodeWorld& world, BackgroundAgents& agents,
                                               const EpisodeSettings& settings,
                                               const EpisodeScoringInputs& inputs);
 

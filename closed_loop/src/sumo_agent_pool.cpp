@@ -1,0 +1,336 @@
+#include "s2sim/closed_loop/sumo_agent_pool.h"
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string_view>
+#include <type_traits>
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <s2sim/scenarios/episode_store.h>
+#include <s2sim/scenarios/scene_codec.h>
+#include <s2sim/sim/input_error.h>
+
+namespace s2sim::closed_loop {
+
+// The worker is a fork of this process running the same binary, so trivially copyable structs
+// (EgoState, AgentState) cross the socket as their bytes.
+static_assert(std::is_trivially_copyable_v<sim::EgoState>);
+static_assert(std::is_trivially_copyable_v<AgentState>);
+
+namespace {
+
+enum class Message : std::uint32_t {
+  kStart = 1,  // scene bytes, log bytes ("" = the scene's own log)
+  kStep,       // the ego now
+  kEnd,
+  kAgents,  // reply: [unrestored objects, on start] and the agents now
+  kInputError,
+  kError,
+};
+
+class Bytes {
+ public:
+  template <typename T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    data_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void put_string(std::string_view s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    data_.append(s);
+  }
+  template <typename T>
+  void put_array(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    if (!v.empty()) data_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  std::string data_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view data) : data_(data) {}
+  template <typename T>
+  T get() {
+    T v;
+    std::memcpy(&v, take(sizeof v).data(), sizeof v);
+    return v;
+  }
+  std::string get_string() { return std::string(take(get<std::uint64_t>())); }
+  template <typename T>
+  void get_array(std::vector<T>& out) {
+    const auto n = get<std::uint64_t>();
+    const std::string_view bytes = take(n * sizeof(T));
+    out.resize(n);
+    if (n) std::memcpy(out.data(), bytes.data(), bytes.size());
+  }
+
+ private:
+  std::string_view take(std::uint64_t n) {
+    if (n > data_.size()) throw std::runtime_error("sumo agents worker: truncated message");
+    const std::string_view out = data_.substr(0, n);
+    data_.remove_prefix(n);
+    return out;
+  }
+  std::string_view data_;
+};
+
+// false: the other end has gone (EOF, a reset or a broken pipe).
+bool send_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool receive_all(int fd, char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::recv(fd, data, size, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool send_message(int fd, Message kind, const std::string& payload) {
+  const std::uint32_t header[2] = {static_cast<std::uint32_t>(kind),
+                                   static_cast<std::uint32_t>(payload.size())};
+  return send_all(fd, reinterpret_cast<const char*>(header), sizeof header) &&
+         send_all(fd, payload.data(), payload.size());
+}
+
+bool receive_message(int fd, Message& kind, std::string& payload) {
+  std::uint32_t header[2];
+  if (!receive_all(fd, reinterpret_cast<char*>(header), sizeof header)) return false;
+  kind = static_cast<Message>(header[0]);
+  payload.resize(header[1]);
+  return receive_all(fd, payload.data(), payload.size());
+}
+
+std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
+  Bytes b;
+  if (with_unrestored) {
+    const std::vector<UnrestoredObject> unrestored = agents.unrestored();
+    b.put(static_cast<std::uint64_t>(unrestored.size()));
+    for (const UnrestoredObject& u : unrestored) {
+      b.put_string(u.token);
+      b.put_string(u.reason);
+    }
+  }
+  const std::span<const AgentState> now = agents.current();
+  b.put_array(std::vector<AgentState>(now.begin(), now.end()));
+  return b.data();
+}
+
+// The worker's loop: one episode's SumoAgents at a time, until the parent closes the socket.
+[[noreturn]] void serve(int fd, const SumoWorldLookup& lookup) {
+  std::unique_ptr<scenarios::Scene> scene;
+  std::unique_ptr<scenarios::EpisodeLog> log;
+  std::unique_ptr<SumoAgents> agents;
+  Message kind{};
+  std::string payload;
+  while (receive_message(fd, kind, payload)) {
+    Message reply = Message::kAgents;
+    std::string body;
+    try {
+      Reader r(payload);
+      if (kind == Message::kStart) {
+        agents.reset();
+        const std::string scene_bytes = r.get_string();
+        const std::string log_bytes = r.get_string();
+        scene = std::make_unique<scenarios::Scene>(
+            scenarios::decode_scene(scene_bytes, "sumo agents worker"));
+        log = std::make_unique<scenarios::EpisodeLog>(
+            log_bytes.empty() ? scenarios::episode_log_of_scene(*scene)
+                              : scenarios::decode_episode_log(log_bytes, scene->token));
+        const SumoEpisodeWorld world = lookup(*scene);
+        agents = std::make_unique<SumoAgents>(*scene, *log, *world.map, *world.config);
+        body = agents_reply(*agents, true);
+      } else if (kind == Message::kStep && agents) {
+        agents->step(r.get<sim::EgoState>());
+        body = agents_reply(*agents, false);
+      } else if (kind == Message::kEnd) {
+        agents.reset();
+        continue;  // no reply
+      } else {
+        throw std::runtime_error("unexpected message " +
+                                 std::to_string(static_cast<std::uint32_t>(kind)));
+      }
+    } catch (const InputError& e) {
+      agents.reset();
+      reply = Message::kInputError;
+      body = e.what();
+    } catch (const std::exception& e) {
+      agents.reset();
+      reply = Message::kError;
+      body = e.what();
+    }
+    if (!send_message(fd, reply, body)) break;
+  }
+  agents.reset();
+  // Not exit(): the parent's atexit handlers and static destructors are not the worker's.
+  ::_exit(0);
+}
+
+}  // namespace
+
+struct SumoAgentPool::Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  bool dead = false;
+
+  // The reply to a request; throws for an error reply or a dead worker.
+  std::string request(Message kind, const std::string& payload) {
+    Message reply{};
+    std::string body;
+    if (dead || !send_message(fd, kind, payload) || !receive_message(fd, reply, body)) {
+      throw std::runtime_error(died());
+    }
+    if (reply == Message::kInputError) throw InputError(body);
+    if (reply == Message::kError) throw std::runtime_error("sumo agents worker: " + body);
+    return body;
+  }
+
+  std::string died() {
+    std::string how = "ended";
+    if (!dead && pid > 0) {
+      int status = 0;
+      if (::waitpid(pid, &status, 0) == pid) {
+        if (WIFSIGNALED(status)) how = "died (signal " + std::to_string(WTERMSIG(status)) + ")";
+        if (WIFEXITED(status)) how = "exited (status " + std::to_string(WEXITSTATUS(status)) + ")";
+      }
+      pid = -1;
+    }
+    dead = true;
+    return "the sumo agents worker process " + how;
+  }
+};
+
+// Agents whose SUMO runs in a worker: a copy of the worker's answer after each step.
+class PooledSumoAgents final : public BackgroundAgents {
+ public:
+  PooledSumoAgents(SumoAgentPool& pool, SumoAgentPool::Worker* worker,
+                   const scenarios::Scene& scene, const scenarios::EpisodeLog* log)
+      : pool_(pool), worker_(worker) {
+    Bytes b;
+    b.put_string(scenarios::encode_scene(scene));
+    b.put_string(log ? scenarios::encode_episode_log(*log) : std::string());
+    try {
+      const std::string body = worker_->request(Message::kStart, b.data());
+      Reader r(body);
+      const auto n = r.get<std::uint64_t>();
+      for (std::uint64_t i = 0; i < n; ++i) {
+        UnrestoredObject u;
+        u.token = r.get_string();
+        u.reason = r.get_string();
+        unrestored_.push_back(std::move(u));
+      }
+      r.get_array(current_);
+    } catch (...) {
+      pool_.release(worker_);
+      throw;
+    }
+  }
+
+  ~PooledSumoAgents() override {
+    if (!worker_->dead) send_message(worker_->fd, Message::kEnd, {});
+    pool_.release(worker_);
+  }
+
+  std::span<const AgentState> current() const override { return current_; }
+  void step(const sim::EgoState& ego_now) override {
+    Bytes b;
+    b.put(ego_now);
+    const std::string body = worker_->request(Message::kStep, b.data());
+    Reader r(body);
+    r.get_array(current_);
+  }
+  std::vector<UnrestoredObject> unrestored() const override { return unrestored_; }
+
+ private:
+  SumoAgentPool& pool_;
+  SumoAgentPool::Worker* worker_;
+  std::vector<AgentState> current_;
+  std::vector<UnrestoredObject> unrestored_;
+};
+
+SumoAgentPool::SumoAgentPool(int processes, SumoWorldLookup lookup) {
+  const pid_t parent = ::getpid();
+  for (int i = 0; i < std::max(1, processes); ++i) {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+      throw std::runtime_error(std::string("sumo agents: socketpair: ") + std::strerror(errno));
+    }
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(sv[0]);
+      ::close(sv[1]);
+      throw std::runtime_error(std::string("sumo agents: fork: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(0);
+      // Interrupts are the parent's to handle: it ends the workers by closing their sockets.
+      ::signal(SIGINT, SIG_IGN);
+      ::signal(SIGTERM, SIG_IGN);
+      // The parent's descriptors (a remote policy's socket, other workers' sockets, the run
+      // folder's files) are not the worker's: holding them open would hide their closing.
+      ::close_range(3, static_cast<unsigned>(sv[1]) - 1, 0);
+      ::close_range(static_cast<unsigned>(sv[1]) + 1, ~0U, 0);
+      serve(sv[1], lookup);
+    }
+    ::close(sv[1]);
+    auto w = std::make_unique<Worker>();
+    w->pid = pid;
+    w->fd = sv[0];
+    idle_.push_back(w.get());
+    workers_.push_back(std::move(w));
+  }
+}
+
+SumoAgentPool::~SumoAgentPool() {
+  for (const auto& w : workers_) {
+    ::close(w->fd);  // the worker reads EOF and exits
+  }
+  for (const auto& w : workers_) {
+    if (w->pid > 0) ::waitpid(w->pid, nullptr, 0);
+  }
+}
+
+std::unique_ptr<BackgroundAgents> SumoAgentPool::agents_for(const scenarios::Scene& scene,
+                                                            const scenarios::EpisodeLog* log) {
+  Worker* worker = nullptr;
+  {
+    std::unique_lock lock(mutex_);
+    freed_.wait(lock, [&] { return !idle_.empty(); });
+    worker = idle_.back();
+    idle_.pop_back();
+  }
+  return std::make_unique<PooledSumoAgents>(*this, worker, scene, log);
+}
+
+void SumoAgentPool::release(Worker* worker) {
+  {
+    const std::lock_guard lock(mutex_);
+    idle_.push_back(worker);
+  }
+  freed_.notify_one();
+}
+
+}  // namespace s2sim::closed_loop
