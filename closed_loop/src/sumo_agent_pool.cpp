@@ -15,6 +15,7 @@
 
 #include <s2sim/scenarios/episode_store.h>
 #include <s2sim/scenarios/scene_codec.h>
+#include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/input_error.h>
 
 namespace s2sim::closed_loop {
@@ -35,55 +36,10 @@ enum class Message : std::uint32_t {
   kError,
 };
 
-class Bytes {
- public:
-  template <typename T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    data_.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void put_string(std::string_view s) {
-    put(static_cast<std::uint64_t>(s.size()));
-    data_.append(s);
-  }
-  template <typename T>
-  void put_array(const std::vector<T>& v) {
-    put(static_cast<std::uint64_t>(v.size()));
-    if (!v.empty()) data_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  const std::string& data() const { return data_; }
-
- private:
-  std::string data_;
-};
-
-class Reader {
- public:
-  explicit Reader(std::string_view data) : data_(data) {}
-  template <typename T>
-  T get() {
-    T v;
-    std::memcpy(&v, take(sizeof v).data(), sizeof v);
-    return v;
-  }
-  std::string get_string() { return std::string(take(get<std::uint64_t>())); }
-  template <typename T>
-  void get_array(std::vector<T>& out) {
-    const auto n = get<std::uint64_t>();
-    const std::string_view bytes = take(n * sizeof(T));
-    out.resize(n);
-    if (n) std::memcpy(out.data(), bytes.data(), bytes.size());
-  }
-
- private:
-  std::string_view take(std::uint64_t n) {
-    if (n > data_.size()) throw std::runtime_error("sumo agents worker: truncated message");
-    const std::string_view out = data_.substr(0, n);
-    data_.remove_prefix(n);
-    return out;
-  }
-  std::string_view data_;
-};
+// A reply that does not parse is a bug of this file, not bad input.
+void check_read(const sim::BinaryReader& r) {
+  if (!r.ok()) throw std::runtime_error("sumo agents worker: malformed message");
+}
 
 // false: the other end has gone (EOF, a reset or a broken pipe).
 bool send_all(int fd, const char* data, std::size_t size) {
@@ -124,18 +80,18 @@ bool receive_message(int fd, Message& kind, std::string& payload) {
 }
 
 std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
-  Bytes b;
+  sim::BinaryWriter b;
   if (with_unrestored) {
     const std::vector<UnrestoredObject> unrestored = agents.unrestored();
-    b.put(static_cast<std::uint64_t>(unrestored.size()));
+    b.pod(static_cast<std::uint32_t>(unrestored.size()));
     for (const UnrestoredObject& u : unrestored) {
-      b.put_string(u.token);
-      b.put_string(u.reason);
+      b.str(u.token);
+      b.str(u.reason);
     }
   }
   const std::span<const AgentState> now = agents.current();
-  b.put_array(std::vector<AgentState>(now.begin(), now.end()));
-  return b.data();
+  b.pods(std::vector<AgentState>(now.begin(), now.end()));
+  return b.take();
 }
 
 // The worker's loop: one episode's SumoAgents at a time, until the parent closes the socket.
@@ -149,11 +105,12 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
     Message reply = Message::kAgents;
     std::string body;
     try {
-      Reader r(payload);
+      sim::BinaryReader r(payload);
       if (kind == Message::kStart) {
         agents.reset();
-        const std::string scene_bytes = r.get_string();
-        const std::string log_bytes = r.get_string();
+        const std::string_view scene_bytes = r.view64();
+        const std::string_view log_bytes = r.view64();
+        check_read(r);
         scene = std::make_unique<scenarios::Scene>(
             scenarios::decode_scene(scene_bytes, "sumo agents worker"));
         log = std::make_unique<scenarios::EpisodeLog>(
@@ -163,7 +120,9 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
         agents = std::make_unique<SumoAgents>(*scene, *log, *world.map, *world.config);
         body = agents_reply(*agents, true);
       } else if (kind == Message::kStep && agents) {
-        agents->step(r.get<sim::EgoState>());
+        const auto ego = r.pod<sim::EgoState>();
+        check_read(r);
+        agents->step(ego);
         body = agents_reply(*agents, false);
       } else if (kind == Message::kEnd) {
         agents.reset();
@@ -228,20 +187,21 @@ class PooledSumoAgents final : public BackgroundAgents {
   PooledSumoAgents(SumoAgentPool& pool, SumoAgentPool::Worker* worker,
                    const scenarios::Scene& scene, const scenarios::EpisodeLog* log)
       : pool_(pool), worker_(worker) {
-    Bytes b;
-    b.put_string(scenarios::encode_scene(scene));
-    b.put_string(log ? scenarios::encode_episode_log(*log) : std::string());
+    sim::BinaryWriter b;
+    b.str64(scenarios::encode_scene(scene));
+    b.str64(log ? scenarios::encode_episode_log(*log) : std::string());
     try {
-      const std::string body = worker_->request(Message::kStart, b.data());
-      Reader r(body);
-      const auto n = r.get<std::uint64_t>();
-      for (std::uint64_t i = 0; i < n; ++i) {
+      const std::string body = worker_->request(Message::kStart, b.take());
+      sim::BinaryReader r(body);
+      const std::uint32_t n = r.count(8);
+      for (std::uint32_t i = 0; i < n; ++i) {
         UnrestoredObject u;
-        u.token = r.get_string();
-        u.reason = r.get_string();
+        u.token = r.str();
+        u.reason = r.str();
         unrestored_.push_back(std::move(u));
       }
-      r.get_array(current_);
+      current_ = r.pods<AgentState>();
+      check_read(r);
     } catch (...) {
       pool_.release(worker_);
       throw;
@@ -255,11 +215,12 @@ class PooledSumoAgents final : public BackgroundAgents {
 
   std::span<const AgentState> current() const override { return current_; }
   void step(const sim::EgoState& ego_now) override {
-    Bytes b;
-    b.put(ego_now);
-    const std::string body = worker_->request(Message::kStep, b.data());
-    Reader r(body);
-    r.get_array(current_);
+    sim::BinaryWriter b;
+    b.pod(ego_now);
+    const std::string body = worker_->request(Message::kStep, b.take());
+    sim::BinaryReader r(body);
+    current_ = r.pods<AgentState>();
+    check_read(r);
   }
   std::vector<UnrestoredObject> unrestored() const override { return unrestored_; }
 
