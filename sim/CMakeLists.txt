@@ -10,6 +10,7 @@ s2sim_library(sim
     src/lqr_tracker.cpp
     src/oriented_box.cpp
     src/rollout.cpp
+    src/sealed_payload.cpp
     src/trajectory_interpolation.cpp
     src/worker_pool.cpp
   PUBLIC_DEPS nlohmann_json::nlohmann_json

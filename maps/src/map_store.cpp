@@ -15,6 +15,7 @@
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
+#include <s2sim/sim/sealed_payload.h>
 
 #include "byte_io.h"
 #include "content_hash.h"
@@ -28,7 +29,6 @@ namespace {
 
 constexpr char kMagic[8] = {'S', '2', 'S', 'I', 'M', 'M', 'A', 'P'};
 constexpr char kIndexMagic[8] = {'S', '2', 'S', 'I', 'M', 'I', 'D', 'X'};
-constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 32;  // magic, version, size, digest
 constexpr std::size_t kIndexHeaderBytes = sizeof kIndexMagic + 8 + 32;
 // Bump when the file layout or the import's output changes: old files are then rebuilt.
 constexpr std::uint32_t kFormatVersion = 5;  // 5: the polygon indices' built state appended
@@ -202,12 +202,7 @@ std::string serialize_map_data(const MapData& d) {
   for (const std::string& s : d.warnings) w.str(s);
   const std::string payload = w.take();
 
-  Writer header;
-  for (char c : kMagic) header.pod(c);
-  header.pod(kFormatVersion);
-  header.pod(static_cast<std::uint64_t>(payload.size()));
-  for (const std::uint8_t b : checksum_of(payload)) header.pod(b);
-  return header.take() + payload;
+  return sim::seal_payload({kMagic, sizeof kMagic}, kFormatVersion, payload);
 }
 
 std::string serialize_compiled_map(const Map& map) {
@@ -221,14 +216,11 @@ std::string serialize_compiled_map(const Map& map) {
 
 std::optional<Map> deserialize_compiled_map(std::string_view bytes) {
   // The map data's own header says where it ends.
-  if (bytes.size() < kHeaderBytes) return std::nullopt;
-  Reader h(bytes.substr(sizeof kMagic + 4, 8));
-  const auto data_size = h.pod<std::uint64_t>();
-  if (data_size > bytes.size() - kHeaderBytes) return std::nullopt;
-  const std::size_t data_end = kHeaderBytes + static_cast<std::size_t>(data_size);
-  std::optional<MapData> data = deserialize_map_data(bytes.substr(0, data_end));
+  const std::optional<std::size_t> data_end = sim::sealed_size(bytes);
+  if (!data_end) return std::nullopt;
+  std::optional<MapData> data = deserialize_map_data(bytes.substr(0, *data_end));
   if (!data) return std::nullopt;
-  const std::string_view rest = bytes.substr(data_end);
+  const std::string_view rest = bytes.substr(*data_end);
   if (rest.size() < kIndexHeaderBytes || std::memcmp(rest.data(), kIndexMagic, 8) != 0) {
     return std::nullopt;
   }
@@ -250,20 +242,10 @@ std::string compiled_map_hash(const MapData& data) {
 }
 
 std::optional<MapData> deserialize_map_data(std::string_view bytes) {
-  constexpr std::size_t kHeader = kHeaderBytes;
-  if (bytes.size() < kHeader || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
-    return std::nullopt;
-  }
-  Reader h(bytes.substr(sizeof kMagic, kHeader - sizeof kMagic));
-  const auto version = h.pod<std::uint32_t>();
-  const auto size = h.pod<std::uint64_t>();
-  std::array<std::uint8_t, 32> checksum{};
-  for (std::uint8_t& b : checksum) b = h.pod<std::uint8_t>();
-  const std::string_view payload = bytes.substr(kHeader);
-  if (version != kFormatVersion || size != payload.size() || checksum_of(payload) != checksum) {
-    return std::nullopt;
-  }
-  Reader r(payload);
+  const std::optional<std::string_view> payload =
+      sim::unseal_payload(bytes, {kMagic, sizeof kMagic}, kFormatVersion);
+  if (!payload) return std::nullopt;
+  Reader r(*payload);
   MapData d;
   d.name = r.str();
   d.source = r.str();

@@ -12,8 +12,8 @@
 #include <s2sim/maps/map_store.h>
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/binary_fields.h>
-#include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/input_error.h>
+#include <s2sim/sim/sealed_payload.h>
 #include <s2sim/sim/version.h>
 
 namespace s2sim::scoring {
@@ -23,7 +23,6 @@ constexpr char kMagic[8] = {'S', '2', 'S', 'I', 'M', 'R', 'E', 'F'};
 // Bump when the file layout changes, or when PDM-Closed or scene preparation plan differently
 // without a new git revision (a dirty tree).
 constexpr std::uint32_t kFormatVersion = 1;
-constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 32;
 // A PDM-Closed trajectory has 51 poses; anything longer is not one of ours.
 constexpr std::uint32_t kMaxPoses = 1024;
 
@@ -32,12 +31,6 @@ const char* version_name(ScorerVersion v) {
 }
 
 using Reader = sim::BinaryReader;
-
-std::array<std::uint8_t, 32> checksum_of(std::string_view payload) {
-  sim::Sha256 h;
-  h.update(payload);
-  return h.finish();
-}
 
 }  // namespace
 
@@ -72,30 +65,15 @@ std::string serialize_references(
     body.pod(static_cast<std::uint32_t>(poses.size()));
     for (const sim::Pose2& p : poses) body.pod(p.x), body.pod(p.y), body.pod(p.heading);
   }
-  const std::string payload = body.take();
-  sim::BinaryWriter header;
-  header.pod(kFormatVersion);
-  header.pod(static_cast<std::uint64_t>(payload.size()));
-  for (const std::uint8_t b : checksum_of(payload)) header.pod(b);
-  const std::string out = std::string(kMagic, sizeof kMagic) + header.take();
-  return out + payload;
+  return sim::seal_payload({kMagic, sizeof kMagic}, kFormatVersion, body.take());
 }
 
 ReadReferences deserialize_references(std::string_view bytes) {
   ReadReferences out;
-  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
-    return out;
-  }
-  Reader h(bytes.substr(sizeof kMagic, kHeaderBytes - sizeof kMagic));
-  const auto version = h.pod<std::uint32_t>();
-  const auto size = h.pod<std::uint64_t>();
-  std::array<std::uint8_t, 32> checksum{};
-  for (std::uint8_t& b : checksum) b = h.pod<std::uint8_t>();
-  const std::string_view payload = bytes.substr(kHeaderBytes);
-  if (version != kFormatVersion || size != payload.size() || checksum_of(payload) != checksum) {
-    return out;
-  }
-  Reader r(payload);
+  const std::optional<std::string_view> payload =
+      sim::unseal_payload(bytes, {kMagic, sizeof kMagic}, kFormatVersion);
+  if (!payload) return out;
+  Reader r(*payload);
   ReadReferences read;
   read.key_text = r.str();
   const auto count = r.pod<std::uint32_t>();

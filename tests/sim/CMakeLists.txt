@@ -1,6 +1,7 @@
 s2sim_test(test_sim
   SOURCES
     content_hash_test.cpp
+    sealed_payload_test.cpp
     rollout_vectors_test.cpp
     rollout_properties_test.cpp
     trajectory_interpolation_test.cpp
