@@ -59,6 +59,7 @@ struct EvalArgs {
   double horizon_s = 15.0;
   double replan_period_s = 0.5;
   std::string episodes;
+  std::string reference_cache;
   bool closed_loop_option = false;  // one of the four above was given
 };
 
@@ -139,6 +140,7 @@ void run_eval(const EvalArgs& a) {
     c.horizon_s = a.horizon_s;
     c.replan_period_s = a.replan_period_s;
     c.episodes_path = a.episodes.empty() ? eval::default_episode_store(o.store_path) : a.episodes;
+    c.reference_cache_dir = a.reference_cache;
     c.run = std::move(o);
     const eval::RunFolderResult r = eval::run_closed_loop(c);
     std::cout << r.table << "run folder: " << c.run.run_dir << "\n";
@@ -153,7 +155,8 @@ void run_eval(const EvalArgs& a) {
     throw InputError("--mode: '" + a.mode + "' is not a mode (open-loop, closed-loop)");
   }
   if (a.closed_loop_option) {
-    throw InputError("--agents, --horizon, --replan and --episodes need --mode closed-loop");
+    throw InputError(
+        "--agents, --horizon, --replan, --episodes and --reference-cache need --mode closed-loop");
   }
   const eval::EvaluationResult r = eval::run_evaluation(o);
   std::cout << r.table << "run folder: " << o.run_dir << "\n";
@@ -239,6 +242,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--episodes", a->episodes,
                   "Closed loop: the episode store (default: <store>.episodes.sqlite beside the "
                   "scene store if it exists, else the scenes' own 5 s logs)")
+      ->each(closed_loop_given);
+  cmd->add_option("--reference-cache", a->reference_cache,
+                  "Closed loop: keep PDM-Closed's reference episodes of the split in DIR and reuse "
+                  "them (same scores, a third of the time)")
       ->each(closed_loop_given);
   cmd->callback([a] { run_eval(*a); });
 

@@ -10,12 +10,14 @@
 #include <memory>
 
 #include <s2sim/closed_loop/episode_scores.h>
+#include <s2sim/closed_loop/reference_episode_cache.h>
 #include <s2sim/closed_loop/sumo_agent_pool.h>
 #include <s2sim/eval/closed_loop_eval.h>
 #include <s2sim/policy/observation_builder.h>
 #include <s2sim/scenarios/episode_store.h>
 #include <s2sim/scenarios/split_definition.h>
 #include <s2sim/scenarios/sumo_session.h>
+#include <s2sim/scoring/reference_cache.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/input_error.h>
@@ -222,6 +224,13 @@ class ClosedLoopRunner final : public SceneRunner {
     fs::create_directories(fs::path(o_.run.run_dir) / "episodes");
     // Forked now, before the scenes' threads run, with the maps loaded for the workers to share.
     if (o_.agents == AgentsMode::kSumo) sumo_ = std::make_unique<SumoAgentPool>(jobs, sumo_world());
+    if (!o_.reference_cache_dir.empty()) open_reference_cache(log);
+  }
+
+  void finish(std::vector<SceneRow>& rows, int jobs) override {
+    (void)rows;
+    (void)jobs;
+    if (references_) references_->save();
   }
 
   SceneOutcome run_scene(std::size_t i) override {
@@ -250,8 +259,11 @@ class ClosedLoopRunner final : public SceneRunner {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const EpisodeScores scores = score_episode(episode, inputs);
       episode.infractions = scores.infractions;
+      const std::optional<scoring::ProposalMetrics> cached =
+          references_ ? references_->find(s.token) : std::nullopt;
       const scoring::ProposalMetrics reference =
-          pdm_closed_reference(world, *make_agents(), settings, inputs);
+          cached ? *cached : pdm_closed_reference(world, *make_agents(), settings, inputs);
+      if (references_ && !cached) references_->insert(s.token, reference);
       const scoring::SubScores pdms = closed_loop_pdms(scores.pdms_metrics, &reference);
       row.values = closed_loop_values(scores, pdms);
       row.valid = true;
@@ -294,6 +306,27 @@ class ClosedLoopRunner final : public SceneRunner {
   }
 
  private:
+  void open_reference_cache(const RunLog& log) {
+    ReferenceEpisodeKey key;
+    key.split_hash = store_->metadata().split_hash;
+    key.map_hashes = scoring::reference_key(key.split_hash, maps_by_name_.loaded,
+                                            scoring::ScorerVersion::kNavsimV1)
+                         .map_hashes;
+    key.agents = o_.agents;
+    key.horizon_s = o_.horizon_s;
+    key.replan_period_s = o_.replan_period_s;
+    if (episodes_) {
+      const scenarios::EpisodeStoreMetadata& m = episodes_->metadata();
+      key.episodes = "store " + m.split_hash + " horizon " + std::to_string(m.horizon_s) +
+                     " s2sim " + m.s2sim_version + " sumo " + m.sumo_version;
+    }
+    if (o_.agents == AgentsMode::kSumo) key.sumo_version = scenarios::sumo_version();
+    references_ = std::make_unique<ReferenceEpisodeCache>(o_.reference_cache_dir, key);
+    if (!references_->warning().empty()) log.warn(references_->warning());
+    log.info("reference cache " + references_->file() + ": " +
+             std::to_string(references_->stored()) + " reference episodes stored");
+  }
+
   // Sumo agents restore a scene's SUMO state from its log's configuration, which the split
   // definition the scenes were generated from regenerates: the SPLIT argument when it is a
   // .yaml, else <name>.yaml beside the store, else the bundled scenarios/splits/<name>.yaml; the
@@ -374,7 +407,8 @@ class ClosedLoopRunner final : public SceneRunner {
   scoring::SceneMaps maps_;
   SceneMapTable maps_by_name_;
   std::map<std::string, scenarios::LogSpec> log_specs_;
-  std::unique_ptr<SumoAgentPool> sumo_;  // --agents sumo
+  std::unique_ptr<SumoAgentPool> sumo_;                // --agents sumo
+  std::unique_ptr<ReferenceEpisodeCache> references_;  // --reference-cache
 };
 
 }  // namespace

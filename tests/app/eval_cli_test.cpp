@@ -353,6 +353,43 @@ TEST_F(EvalCli, ClosedLoopSumoAgentsNeedTheSplitsDefinition) {
   EXPECT_FALSE(fs::exists(*dir_ / "cls-none" / "scores.csv"));
 }
 
+// --reference-cache: the second run of another policy drives no PDM-Closed episode and scores
+// byte for byte as without the cache; a damaged file is reported and driven again.
+TEST_F(EvalCli, ClosedLoopReferenceCacheGivesTheSameScores) {
+  ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
+  const std::string mode = "--mode closed-loop --agents idm --horizon 3 --replan 1 ";
+  const std::string cache = (*dir_ / "clref").string();
+  ASSERT_EQ(eval("constant_velocity", "clr-none", mode).exit_code, 0);
+  ASSERT_EQ(eval("human", "clr-human", mode + "--reference-cache " + cache).exit_code, 0);
+  const Result warm = eval("constant_velocity", "clr-warm", mode + "--reference-cache " + cache);
+  ASSERT_EQ(warm.exit_code, 0) << warm.err;
+  EXPECT_EQ(warm.err.find("warning"), std::string::npos) << warm.err;
+  const std::string expected = read(*dir_ / "clr-none" / "scores.csv");
+  EXPECT_EQ(read(*dir_ / "clr-warm" / "scores.csv"), expected);
+  const std::string log = read(*dir_ / "clr-warm" / "run.log");
+  const std::size_t scenes = csv_rows(expected).size() - 2;
+  EXPECT_NE(log.find(": " + std::to_string(scenes) + " reference episodes stored"),
+            std::string::npos)
+      << log;
+  // One file for the split and these settings, whichever policy wrote it.
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(cache)) files.push_back(e.path());
+  ASSERT_EQ(files.size(), 1u);
+  {
+    std::fstream f(files[0], std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(-5, std::ios::end);
+    f.put('\x7f');
+  }
+  const Result damaged =
+      eval("constant_velocity", "clr-damaged", mode + "--jobs 2 --reference-cache " + cache);
+  ASSERT_EQ(damaged.exit_code, 0) << damaged.err;
+  EXPECT_NE(damaged.err.find(files[0].string() + ": the reference cache is corrupt"),
+            std::string::npos)
+      << damaged.err;
+  EXPECT_EQ(read(*dir_ / "clr-damaged" / "scores.csv"), expected);
+  EXPECT_EQ(eval("constant_velocity", "clr-open", "--reference-cache " + cache).exit_code, 2);
+}
+
 TEST_F(EvalCli, ClosedLoopOptionsAreChecked) {
   ASSERT_EQ(generate_->exit_code, 0) << generate_->out << generate_->err;
   const auto refused = [&](const std::string& extra, const std::string& message) {
@@ -364,7 +401,9 @@ TEST_F(EvalCli, ClosedLoopOptionsAreChecked) {
   refused("--mode closed", "--mode: 'closed' is not a mode (open-loop, closed-loop)");
   refused("--mode closed-loop --agents crowd", "crowd");
   refused("--mode closed-loop --replan 0.25", "--replan 0.250000: the replanning period");
-  refused("--agents idm", "--agents, --horizon, --replan and --episodes need --mode closed-loop");
+  refused(
+      "--agents idm",
+      "--agents, --horizon, --replan, --episodes and --reference-cache need --mode closed-loop");
   refused("--mode closed-loop --scorer navsim-v2", "--scorer does not apply to --mode closed-loop");
   refused("--mode closed-loop --episodes " + (*dir_ / "none.sqlite").string(), "none.sqlite");
 }

@@ -3,6 +3,7 @@ s2sim_test(test_closed_loop
     episode_runner_test.cpp
     agents_test.cpp
     episode_scores_test.cpp
+    reference_episode_cache_test.cpp
   LIBS s2sim_closed_loop)
 
 # SUMO in-process (libsumo): its own suite, one process.

@@ -18,6 +18,10 @@ struct ClosedLoopOptions {
   double replan_period_s = 0.5;
   // The episode store; "" = the scenes' own 5 s logs.
   std::string episodes_path = {};
+  // Where PDM-Closed's reference episodes are kept and reused
+  // (closed_loop/reference_episode_cache.h);
+  // "" = driven for every run.
+  std::string reference_cache_dir = {};
 };
 
 // The episode store `s2sim eval` uses by default: `<store>.episodes.sqlite` beside the scene
