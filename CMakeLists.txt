@@ -16,6 +16,11 @@ option(S2SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/benc
 option(S2SIM_WITH_TORCH "Build the TorchScript policy plugin (needs libtorch-dev)" ON)
 # libFuzzer harnesses (tests/fuzz, docs/fuzzing.md): needs clang; implies S2SIM_SANITIZE and
 # instruments every library for coverage.
+# Unity builds of the JSON- and CLI11-heavy targets (app, eval, replay): each of their files
+# instantiates the same nlohmann::json and CLI11 templates, so batching them halves those
+# targets' compile time (about a third of a cold sanitizer build). Off for quicker rebuilds of
+# one file while editing.
+option(S2SIM_UNITY_BUILD "Unity builds of the s2sim, s2sim_eval and s2sim_replay targets" ON)
 option(S2SIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -35,6 +40,25 @@ function(s2sim_precompiled_headers target)
   target_precompile_headers(${target} ${ARGN})
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -fpch-preprocess)
+  endif()
+endfunction()
+
+# GCC 12 at -O3 reports false positives inside std::string concatenation ("p" + to_string(i))
+# once much JSON code is inlined into one translation unit (GCC bugs 105651, 106199): in the test
+# files (GoogleTest and json precompiled) and in unity batches.
+function(s2sim_without_gcc12_string_warnings target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread
+      -Wno-array-bounds)
+  endif()
+endfunction()
+
+# A target compiled in batches of 8 files when S2SIM_UNITY_BUILD is on. Helpers in anonymous
+# namespaces must then have names unique within the target (the compiler reports clashes).
+function(s2sim_unity_build target)
+  if(S2SIM_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    s2sim_without_gcc12_string_warnings(${target})
   endif()
 endfunction()
 

@@ -21,6 +21,7 @@ s2sim_warnings(s2sim)
 # CLI11 alone costs about 9 s of compiler time per file; every subcommand file includes it.
 s2sim_precompiled_headers(s2sim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(s2sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+s2sim_unity_build(s2sim)
 
 # `eval --mpi` with Debian's OpenMPI (optional): MPI is seen by mpi_eval.cpp only.
 find_package(MPI COMPONENTS C QUIET)

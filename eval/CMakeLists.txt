@@ -23,3 +23,4 @@ s2sim_library(eval
     src/unexpected_exit_guard.cpp
   PUBLIC_DEPS s2sim_closed_loop s2sim_policy s2sim_scenarios s2sim_scoring s2sim_sim
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads TBB::tbb spdlog::spdlog)
+s2sim_unity_build(s2sim_eval)

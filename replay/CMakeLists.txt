@@ -14,3 +14,4 @@ s2sim_library(replay
     src/scene_replay.cpp
   PUBLIC_DEPS s2sim_eval s2sim_sensors s2sim_scoring s2sim_scenarios s2sim_maps
   PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+s2sim_unity_build(s2sim_replay)

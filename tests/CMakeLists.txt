@@ -16,11 +16,8 @@ set(S2SIM_TEST_DEFINITIONS
 add_executable(s2sim_test_pch cmake/test_pch.cpp)
 target_link_libraries(s2sim_test_pch PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(s2sim_test_pch PRIVATE ${S2SIM_TEST_DEFINITIONS})
-# GCC 12 at -O3 reports false positives inside std::string concatenation ("p" + to_string(i))
-# in some test files once GoogleTest and json are precompiled (GCC bugs 105651, 106199).
 function(s2sim_test_warnings target)
-  target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread
-    -Wno-array-bounds)
+  s2sim_without_gcc12_string_warnings(${target})
 endfunction()
 s2sim_warnings(s2sim_test_pch)
 s2sim_test_warnings(s2sim_test_pch)

@@ -4,28 +4,16 @@
 
 #include <s2sim/replay/run_comparison.h>
 
+#include "number_text.h"
+
 namespace s2sim::replay {
 namespace {
 
-// Every number is printed with fixed decimals through printf, which gives the same bytes on every
-// glibc machine; scores are shown as percentages, as NAVSIM's tables do.
-std::string fixed(double value, int decimals, bool sign = false) {
-  if (std::isnan(value)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, sign ? "%+.*f" : "%.*f", decimals, value);
-  std::string s(buf);
-  // A difference that rounds to zero is "+0.00", never "-0.00".
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) {
-    s = sign ? "+" + s.substr(1) : s.substr(1);
-  }
-  return s;
-}
-
 std::string percent(double v) {
-  return fixed(100.0 * v, 1);
+  return fixed_decimals(100.0 * v, 1);
 }
 std::string delta(double v) {
-  return fixed(100.0 * v, 2, true);
+  return fixed_decimals(100.0 * v, 2, true);
 }
 std::string interval(const ConfidenceInterval& ci) {
   return "[" + delta(ci.low) + ", " + delta(ci.high) + "]";
@@ -33,7 +21,7 @@ std::string interval(const ConfidenceInterval& ci) {
 std::string p_value(double p) {
   if (std::isnan(p)) return "-";
   if (p < 1e-4) return "<0.0001";
-  return fixed(p, 4);
+  return fixed_decimals(p, 4);
 }
 std::string wlt(const WinsLossesTies& w) {
   return std::to_string(w.wins) + "/" + std::to_string(w.losses) + "/" + std::to_string(w.ties);

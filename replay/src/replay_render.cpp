@@ -9,6 +9,7 @@
 
 #include <s2sim/replay/run_comparison.h>
 
+#include "number_text.h"
 #include "replay_frame.h"
 
 namespace s2sim::replay {
@@ -157,12 +158,6 @@ void draw_events(Painter& p, const ReplayScene& s, std::size_t step) {
   }
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 void draw_strip(cv::Mat& strip, const ReplayScene& s, std::size_t step) {
   strip.setTo(cv::Scalar(250, 250, 250));
   const auto text = [&](const std::string& t, int x, int y, const cv::Scalar& colour,
@@ -173,14 +168,15 @@ void draw_strip(cv::Mat& strip, const ReplayScene& s, std::size_t step) {
   const double speed = s.simulated_speed.empty() ? 0.0 : s.simulated_speed[step];
   text(s.token + "  " + s.run_label + "  map " + s.map_name + "  command " + s.command, 8, 20,
        {30, 30, 30});
-  text("t = " + fixed(t, 1) + " s / " + fixed((s.simulated.size() - 1) * kStepSeconds, 1) +
-           " s   v = " + fixed(speed, 1) + " m/s",
+  text("t = " + fixed_decimals(t, 1) + " s / " +
+           fixed_decimals((s.simulated.size() - 1) * kStepSeconds, 1) +
+           " s   v = " + fixed_decimals(speed, 1) + " m/s",
        8, 42, {30, 30, 30});
   int x = 8;
   for (const auto& [column, value] : s.scores) {
     if (std::isnan(value)) continue;
     const bool bad = column != "score" && column != "ego_progress" && value < 1.0;
-    const std::string cell = column_abbreviation(column, s.mode) + " " + fixed(value, 2);
+    const std::string cell = column_abbreviation(column, s.mode) + " " + fixed_decimals(value, 2);
     text(cell, x, 66, bad ? bgr(ReplayColours::kInfraction) : cv::Scalar(30, 30, 30));
     x += 12 + 8 * static_cast<int>(cell.size());
   }

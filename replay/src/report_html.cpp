@@ -10,19 +10,13 @@
 #include <s2sim/replay/scene_replay.h>
 #include <s2sim/sim/atomic_file.h>
 
+#include "number_text.h"
 #include "report_assets.h"
 
 namespace s2sim::replay {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string fixed(double v, int decimals, bool sign = false) {
-  if (std::isnan(v)) return "-";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, sign ? "%+.*f" : "%.*f", decimals, v);
-  return buf;
-}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -39,7 +33,7 @@ void summary_section(std::ostringstream& h, const Comparison& c) {
   for (const RunSummary& r : c.runs) {
     h << "<tr><td>" << html_escape(r.label) << "</td><td>" << r.scenes << "</td><td>" << r.valid
       << "</td>";
-    for (const double m : r.means) h << "<td>" << fixed(100 * m, 1) << "</td>";
+    for (const double m : r.means) h << "<td>" << fixed_decimals(100 * m, 1) << "</td>";
     h << "</tr>\n";
   }
   h << "</tbody></table>\n";
@@ -55,10 +49,10 @@ void summary_section(std::ostringstream& h, const Comparison& c) {
     h << "<tr><td>" << html_escape(c.runs[p.other].label + " − " + c.runs[p.base].label)
       << "</td><td>" << p.paired << "</td>";
     for (std::size_t k = 0; k < c.columns.size(); ++k) {
-      h << "<td>" << fixed(100 * p.mean_difference[k], 2, true) << "<br><small>["
-        << fixed(100 * p.interval[k].low, 2, true) << ", "
-        << fixed(100 * p.interval[k].high, 2, true)
-        << "] p=" << (p.p_value[k] < 1e-4 ? std::string("&lt;0.0001") : fixed(p.p_value[k], 4))
+      h << "<td>" << fixed_decimals(100 * p.mean_difference[k], 2, true) << "<br><small>["
+        << fixed_decimals(100 * p.interval[k].low, 2, true) << ", "
+        << fixed_decimals(100 * p.interval[k].high, 2, true) << "] p="
+        << (p.p_value[k] < 1e-4 ? std::string("&lt;0.0001") : fixed_decimals(p.p_value[k], 4))
         << "</small></td>";
     }
     const WinsLossesTies& w = p.wins.back();
@@ -146,7 +140,7 @@ void gallery_section(std::ostringstream& h, const eval::RunFolder& run,
       << "\">video</a>, <a href=\"replays/" << thumb << "\">key frame</a>) "
       << html_escape(scene.map_name) << ", " << html_escape(scene.command) << ", "
       << column_abbreviation("score", run.mode) << " "
-      << fixed(run.rows[run.row_index(token)].values[score], 3) << "<ul>";
+      << fixed_decimals(run.rows[run.row_index(token)].values[score], 3) << "<ul>";
     for (const auto& [metric, why] : scene.reasons) {
       h << "<li>" << column_abbreviation(metric, run.mode) << ": " << html_escape(why) << "</li>";
     }
@@ -173,9 +167,9 @@ void scene_table(std::ostringstream& h, const eval::RunFolder& run, const SceneG
       const double v = row.values[c];
       const bool bad = !std::isnan(v) && v < 1.0 && run.columns[c] != "ego_progress" &&
                        run.columns[c] != "score";
-      h << "<td data-v=\"" << (std::isnan(v) ? "" : fixed(v, 6)) << "\""
+      h << "<td data-v=\"" << (std::isnan(v) ? "" : fixed_decimals(v, 6)) << "\""
         << (bad ? " class=\"bad\"" : "") << ">"
-        << (row.valid ? fixed(v, 3) : std::string("invalid")) << "</td>";
+        << (row.valid ? fixed_decimals(v, 3) : std::string("invalid")) << "</td>";
     }
     h << "</tr>\n";
   }
