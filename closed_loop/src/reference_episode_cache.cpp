@@ -3,12 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
-#include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/content_hash.h>
-#include <s2sim/sim/input_error.h>
 #include <s2sim/sim/sealed_payload.h>
 #include <s2sim/sim/version.h>
 
@@ -100,12 +97,8 @@ ReferenceEpisodeCache::ReferenceEpisodeCache(std::string dir, const ReferenceEpi
             std::string(agents_mode_name(key.agents)) + "-" +
             sim::sha256_hex(settings_text(key)).substr(0, 16) + ".s2clref"),
       key_text_(reference_episode_key_text(key)) {
-  std::ifstream in(file_, std::ios::binary | std::ios::ate);
-  if (!in) return;  // nothing stored yet
-  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
-  in.seekg(0);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) bytes.clear();
-  ReadReferenceEpisodes read = deserialize_reference_episodes(bytes);
+  if (!std::filesystem::exists(file_)) return;  // nothing stored yet
+  ReadReferenceEpisodes read = deserialize_reference_episodes(sim::read_cache_file(file_));
   if (!read.ok) {
     warning_ = file_ + ": the reference cache is corrupt or of another format; driving again";
   } else if (read.key_text != key_text_) {
@@ -143,13 +136,8 @@ void ReferenceEpisodeCache::insert(const std::string& token,
 void ReferenceEpisodeCache::save() const {
   const std::lock_guard lock(mutex_);
   if (computed_ == 0) return;
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  try {
-    sim::write_file_atomically(file_, serialize_reference_episodes(key_text_, metrics_));
-  } catch (const std::exception& e) {
-    throw InputError(file_ + ": cannot write the reference cache (" + e.what() + ")");
-  }
+  sim::write_cache_file(file_, serialize_reference_episodes(key_text_, metrics_),
+                        "reference cache");
 }
 
 }  // namespace s2sim::closed_loop

@@ -98,12 +98,8 @@ ReferenceCache::ReferenceCache(std::string dir, const ReferenceKey& key)
       file_(dir_ + "/" + key.split_hash + "-" + version_name(key.version) + ".s2ref"),
       key_text_(reference_key_text(key)),
       version_(key.version) {
-  std::ifstream in(file_, std::ios::binary | std::ios::ate);
-  if (!in) return;  // nothing stored yet
-  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
-  in.seekg(0);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) bytes.clear();
-  ReadReferences read = deserialize_references(bytes);
+  if (!std::filesystem::exists(file_)) return;  // nothing stored yet
+  ReadReferences read = deserialize_references(sim::read_cache_file(file_));
   if (!read.ok) {
     warning_ = file_ + ": the reference cache is corrupt or of another format; planning again";
   } else if (read.key_text != key_text_) {
@@ -145,13 +141,7 @@ PreparedScene ReferenceCache::prepare(const scenarios::Scene& scene, const maps:
 void ReferenceCache::save() const {
   const std::lock_guard lock(mutex_);
   if (planned_ == 0) return;
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  try {
-    sim::write_file_atomically(file_, serialize_references(key_text_, trajectories_));
-  } catch (const std::exception& e) {
-    throw InputError(file_ + ": cannot write the reference cache (" + e.what() + ")");
-  }
+  sim::write_cache_file(file_, serialize_references(key_text_, trajectories_), "reference cache");
 }
 
 }  // namespace s2sim::scoring

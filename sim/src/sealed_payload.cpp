@@ -1,11 +1,16 @@
 #include "s2sim/sim/sealed_payload.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
+#include <s2sim/sim/atomic_file.h>
 #include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/content_hash.h>
+#include <s2sim/sim/input_error.h>
 
 namespace s2sim::sim {
 namespace {
@@ -54,6 +59,25 @@ std::optional<std::string_view> unseal_payload(std::string_view bytes, std::stri
     return std::nullopt;
   }
   return payload;
+}
+
+std::string read_cache_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return {};
+  return bytes;
+}
+
+void write_cache_file(const std::string& path, std::string_view bytes, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  try {
+    write_file_atomically(path, bytes);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot write the " + what + " (" + e.what() + ")");
+  }
 }
 
 }  // namespace s2sim::sim

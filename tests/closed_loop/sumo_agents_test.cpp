@@ -267,28 +267,6 @@ TEST_F(SumoAgentsOnMinedScenes, StopBehindAStoppedEgoWhereLogAgentsHitIt) {
   FAIL() << "no mined scene where a log agent hits the stopped ego";
 }
 
-TEST_F(SumoAgentsOnMinedScenes, RunTheSameEpisodeTheSameWay) {
-  const scenarios::Scene& scene = (*scenes_)[scenes_->size() / 2];
-  const scenarios::EpisodeLog log = scenarios::episode_log_of_scene(scene);
-  const auto run_once = [&] {
-    SumoAgents agents(scene, log, map(), *config_);
-    auto policy = test::stop_policy();
-    return run_episode({&scene, &log, &map()}, *policy, agents, {.horizon_s = 5.0});
-  };
-  const Episode a = run_once();
-  const Episode b = run_once();
-  ASSERT_EQ(a.agents.size(), b.agents.size());
-  for (std::size_t k = 0; k < a.agents.size(); ++k) {
-    ASSERT_EQ(a.agents[k].size(), b.agents[k].size()) << k;
-    for (std::size_t j = 0; j < a.agents[k].size(); ++j) {
-      EXPECT_EQ(a.agents[k][j].track, b.agents[k][j].track);
-      EXPECT_EQ(a.agents[k][j].center_global.x, b.agents[k][j].center_global.x);
-      EXPECT_EQ(a.agents[k][j].center_global.y, b.agents[k][j].center_global.y);
-      EXPECT_EQ(a.agents[k][j].vx_mps, b.agents[k][j].vx_mps);
-    }
-  }
-}
-
 void expect_same_agents(const Episode& a, const Episode& b) {
   ASSERT_EQ(a.agents.size(), b.agents.size());
   for (std::size_t k = 0; k < a.agents.size(); ++k) {
@@ -301,6 +279,17 @@ void expect_same_agents(const Episode& a, const Episode& b) {
       EXPECT_EQ(a.agents[k][j].vx_mps, b.agents[k][j].vx_mps);
     }
   }
+}
+
+TEST_F(SumoAgentsOnMinedScenes, RunTheSameEpisodeTheSameWay) {
+  const scenarios::Scene& scene = (*scenes_)[scenes_->size() / 2];
+  const scenarios::EpisodeLog log = scenarios::episode_log_of_scene(scene);
+  const auto run_once = [&] {
+    SumoAgents agents(scene, log, map(), *config_);
+    auto policy = test::stop_policy();
+    return run_episode({&scene, &log, &map()}, *policy, agents, {.horizon_s = 5.0});
+  };
+  expect_same_agents(run_once(), run_once());
 }
 
 // Worker processes give the episodes SUMO gives in this process, whichever worker runs which, and

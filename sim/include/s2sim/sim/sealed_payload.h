@@ -25,4 +25,10 @@ std::optional<std::string_view> unseal_payload(std::string_view bytes, std::stri
 // header alone; nullopt if the header does not fit or claims more than `bytes` holds.
 std::optional<std::size_t> sealed_size(std::string_view bytes);
 
+// A cache file's bytes; empty when it does not exist or cannot be read (then it is rebuilt).
+std::string read_cache_file(const std::string& path);
+// Writes a cache file atomically, creating its folder. Throws InputError "<path>: cannot write
+// the <what> (<reason>)".
+void write_cache_file(const std::string& path, std::string_view bytes, const std::string& what);
+
 }  // namespace s2sim::sim
