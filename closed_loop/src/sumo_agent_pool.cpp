@@ -147,6 +147,72 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
   ::_exit(0);
 }
 
+// A descriptor and a pid over a Unix socket (SCM_RIGHTS).
+bool send_descriptor(int socket, int fd, pid_t pid) {
+  char control[CMSG_SPACE(sizeof(int))] = {};
+  iovec data{&pid, sizeof pid};
+  msghdr m{};
+  m.msg_iov = &data;
+  m.msg_iovlen = 1;
+  m.msg_control = control;
+  m.msg_controllen = sizeof control;
+  cmsghdr* c = CMSG_FIRSTHDR(&m);
+  c->cmsg_level = SOL_SOCKET;
+  c->cmsg_type = SCM_RIGHTS;
+  c->cmsg_len = CMSG_LEN(sizeof(int));
+  std::memcpy(CMSG_DATA(c), &fd, sizeof fd);
+  ssize_t n;
+  do {
+    n = ::sendmsg(socket, &m, MSG_NOSIGNAL);
+  } while (n < 0 && errno == EINTR);
+  return n == static_cast<ssize_t>(sizeof pid);
+}
+
+bool receive_descriptor(int socket, int& fd, pid_t& pid) {
+  char control[CMSG_SPACE(sizeof(int))] = {};
+  iovec data{&pid, sizeof pid};
+  msghdr m{};
+  m.msg_iov = &data;
+  m.msg_iovlen = 1;
+  m.msg_control = control;
+  m.msg_controllen = sizeof control;
+  ssize_t n;
+  do {
+    n = ::recvmsg(socket, &m, MSG_CMSG_CLOEXEC);
+  } while (n < 0 && errno == EINTR);
+  const cmsghdr* c = CMSG_FIRSTHDR(&m);
+  if (n != static_cast<ssize_t>(sizeof pid) || !c || c->cmsg_type != SCM_RIGHTS) return false;
+  std::memcpy(&fd, CMSG_DATA(c), sizeof fd);
+  return true;
+}
+
+// The zygote: a single-threaded copy of the evaluating process, forked before its threads
+// work, that forks a worker for each request and hands back the worker's socket. Forking a
+// replacement worker from the multi-threaded evaluator itself could copy a lock some other
+// thread holds.
+[[noreturn]] void run_zygote(int control, const SumoWorldLookup& lookup) {
+  ::signal(SIGCHLD, SIG_IGN);  // workers are reaped by the kernel
+  char request = 0;
+  while (receive_all(control, &request, 1)) {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) break;
+    const pid_t zygote = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != zygote) ::_exit(0);
+      ::close(control);
+      ::close(sv[0]);
+      serve(sv[1], lookup);
+    }
+    const bool sent = pid > 0 && send_descriptor(control, sv[0], pid);
+    ::close(sv[0]);
+    ::close(sv[1]);
+    if (!sent) break;
+  }
+  ::_exit(0);
+}
+
 }  // namespace
 
 struct SumoAgentPool::Worker {
@@ -154,30 +220,21 @@ struct SumoAgentPool::Worker {
   int fd = -1;
   bool dead = false;
 
-  // The reply to a request; throws for an error reply or a dead worker.
+  // The reply to a request; throws for an error reply or a worker that has gone.
   std::string request(Message kind, const std::string& payload) {
     Message reply{};
     std::string body;
     if (dead || !send_message(fd, kind, payload) || !receive_message(fd, reply, body)) {
-      throw std::runtime_error(died());
+      dead = true;
+      // SUMO's own assertions abort the process (Debian builds SUMO with them), so a scene can
+      // end its worker: that scene's episode is lost, the next one gets a new worker.
+      throw InputError("the sumo agents worker process (pid " + std::to_string(pid) +
+                       ") ended during the episode: SUMO aborted or crashed (its message is on "
+                       "stderr); a new worker takes the next episode");
     }
     if (reply == Message::kInputError) throw InputError(body);
     if (reply == Message::kError) throw std::runtime_error("sumo agents worker: " + body);
     return body;
-  }
-
-  std::string died() {
-    std::string how = "ended";
-    if (!dead && pid > 0) {
-      int status = 0;
-      if (::waitpid(pid, &status, 0) == pid) {
-        if (WIFSIGNALED(status)) how = "died (signal " + std::to_string(WTERMSIG(status)) + ")";
-        if (WIFEXITED(status)) how = "exited (status " + std::to_string(WEXITSTATUS(status)) + ")";
-      }
-      pid = -1;
-    }
-    dead = true;
-    return "the sumo agents worker process " + how;
   }
 };
 
@@ -232,34 +289,34 @@ class PooledSumoAgents final : public BackgroundAgents {
 };
 
 SumoAgentPool::SumoAgentPool(int processes, SumoWorldLookup lookup) {
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    throw std::runtime_error(std::string("sumo agents: socketpair: ") + std::strerror(errno));
+  }
   const pid_t parent = ::getpid();
-  for (int i = 0; i < std::max(1, processes); ++i) {
-    int sv[2];
-    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
-      throw std::runtime_error(std::string("sumo agents: socketpair: ") + std::strerror(errno));
-    }
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(sv[0]);
-      ::close(sv[1]);
-      throw std::runtime_error(std::string("sumo agents: fork: ") + std::strerror(errno));
-    }
-    if (pid == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(0);
-      // Interrupts are the parent's to handle: it ends the workers by closing their sockets.
-      ::signal(SIGINT, SIG_IGN);
-      ::signal(SIGTERM, SIG_IGN);
-      // The parent's descriptors (a remote policy's socket, other workers' sockets, the run
-      // folder's files) are not the worker's: holding them open would hide their closing.
-      ::close_range(3, static_cast<unsigned>(sv[1]) - 1, 0);
-      ::close_range(static_cast<unsigned>(sv[1]) + 1, ~0U, 0);
-      serve(sv[1], lookup);
-    }
+  zygote_pid_ = ::fork();
+  if (zygote_pid_ < 0) {
+    ::close(sv[0]);
     ::close(sv[1]);
+    throw std::runtime_error(std::string("sumo agents: fork: ") + std::strerror(errno));
+  }
+  if (zygote_pid_ == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(0);
+    // Interrupts are the parent's to handle: it ends the workers by closing their sockets.
+    ::signal(SIGINT, SIG_IGN);
+    ::signal(SIGTERM, SIG_IGN);
+    // The parent's descriptors (a remote policy's socket, the run folder's files) are not the
+    // workers': holding them open would hide their closing.
+    ::close_range(3, static_cast<unsigned>(sv[1]) - 1, 0);
+    ::close_range(static_cast<unsigned>(sv[1]) + 1, ~0U, 0);
+    run_zygote(sv[1], lookup);
+  }
+  ::close(sv[1]);
+  zygote_fd_ = sv[0];
+  for (int i = 0; i < std::max(1, processes); ++i) {
     auto w = std::make_unique<Worker>();
-    w->pid = pid;
-    w->fd = sv[0];
+    spawn(*w);
     idle_.push_back(w.get());
     workers_.push_back(std::move(w));
   }
@@ -267,11 +324,23 @@ SumoAgentPool::SumoAgentPool(int processes, SumoWorldLookup lookup) {
 
 SumoAgentPool::~SumoAgentPool() {
   for (const auto& w : workers_) {
-    ::close(w->fd);  // the worker reads EOF and exits
+    if (w->fd >= 0) ::close(w->fd);  // the worker reads EOF and exits
   }
-  for (const auto& w : workers_) {
-    if (w->pid > 0) ::waitpid(w->pid, nullptr, 0);
+  ::close(zygote_fd_);  // so does the zygote
+  if (zygote_pid_ > 0) ::waitpid(zygote_pid_, nullptr, 0);
+}
+
+void SumoAgentPool::spawn(Worker& worker) {
+  if (worker.fd >= 0) ::close(worker.fd);
+  worker = Worker{};
+  const char request = 1;
+  int fd = -1;
+  pid_t pid = -1;
+  if (!send_all(zygote_fd_, &request, 1) || !receive_descriptor(zygote_fd_, fd, pid)) {
+    throw std::runtime_error("sumo agents: the process that starts the workers has gone");
   }
+  worker.fd = fd;
+  worker.pid = pid;
 }
 
 std::unique_ptr<BackgroundAgents> SumoAgentPool::agents_for(const scenarios::Scene& scene,
@@ -282,6 +351,14 @@ std::unique_ptr<BackgroundAgents> SumoAgentPool::agents_for(const scenarios::Sce
     freed_.wait(lock, [&] { return !idle_.empty(); });
     worker = idle_.back();
     idle_.pop_back();
+    if (worker->dead) {
+      try {
+        spawn(*worker);
+      } catch (...) {
+        idle_.push_back(worker);
+        throw;
+      }
+    }
   }
   return std::make_unique<PooledSumoAgents>(*this, worker, scene, log);
 }

@@ -360,23 +360,31 @@ TEST(SumoAgentPool, InputErrorsOfAWorkerNameTheSceneAndTheWorkerGoesOn) {
   EXPECT_LT(find_agent(r.episode, 100, "follower")->vx_mps, 0.1);
 }
 
-TEST(SumoAgentPool, AWorkerThatDiesIsAnErrorNotAnInvalidScene) {
-  const test::TestEpisode e = rear_end_episode();
+// SUMO's assertions abort the process on some states: the episode that did it is lost (an
+// InputError: the scene is invalid), and the next episode gets a new worker.
+TEST(SumoAgentPool, AWorkerThatDiesCostsOnlyItsEpisode) {
+  test::TestEpisode doomed = rear_end_episode();
+  doomed.scene.token = "00000000000000dd";
+  const test::TestEpisode good = rear_end_episode();
   const SumoAgentsConfig config = straight_config();
-  SumoAgentPool pool(1, [&](const scenarios::Scene&) -> SumoEpisodeWorld {
-    ::raise(SIGKILL);
-    return {};
+  SumoAgentPool pool(1, [&](const scenarios::Scene& scene) {
+    if (scene.token == "00000000000000dd") ::raise(SIGABRT);
+    return SumoEpisodeWorld{&test::straight_map(), &config};
   });
-  try {
-    pool.agents_for(e.scene, &e.log);
-    FAIL() << "no error";
-  } catch (const InputError& error) {
-    FAIL() << "an InputError: " << error.what();
-  } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(), "the sumo agents worker process died (signal 9)");
+  for (int round = 0; round < 2; ++round) {
+    try {
+      pool.agents_for(doomed.scene, &doomed.log);
+      FAIL() << "no error";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("ended during the episode: SUMO aborted or crashed"),
+                std::string::npos)
+          << error.what();
+    }
+    auto agents = pool.agents_for(good.scene, &good.log);
+    const StoppedEgoRun r =
+        run_stopped_ego(good.scene, good.log, test::straight_map(), *agents, 10.0);
+    EXPECT_FALSE(hit_by(r.scores, "follower"));
   }
-  // The dead worker stays dead: no hang, the same error.
-  EXPECT_THROW(pool.agents_for(e.scene, &e.log), std::runtime_error);
 }
 
 }  // namespace

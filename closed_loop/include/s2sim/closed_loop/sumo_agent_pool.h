@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/types.h>
+
 #include <s2sim/closed_loop/background_agents.h>
 #include <s2sim/closed_loop/sumo_agents.h>
 
@@ -29,12 +31,14 @@ using SumoWorldLookup = std::function<SumoEpisodeWorld(const scenarios::Scene& s
 // the agents (docs/closed_loop.md, "sumo agents"). Episodes are independent of the worker that
 // runs them (SUMO starts anew for each), so results do not depend on the number of processes.
 //
-// The workers are forked by the constructor, which must therefore run while no other thread of
-// the process holds a lock (before parallel work starts); they inherit the process's memory
-// (loaded maps) and run `lookup` there. Errors: an InputError in a worker (SUMO rejects the ego,
-// a scene without a log) is rethrown as an InputError by agents_for() or step(); a worker that
-// dies, or any other error in it, is a std::runtime_error. A worker ends when the pool does, or
-// when its parent dies.
+// The constructor forks a zygote process, which must therefore happen while no other thread of
+// the process holds a lock (before parallel work starts); the zygote forks the workers, now and
+// whenever one has to be replaced, so they inherit the process's memory (loaded maps) and run
+// `lookup` there. Errors: an InputError in a worker (SUMO rejects the ego, a scene without a log)
+// is rethrown as an InputError by agents_for() or step(); so is a worker that ends during an
+// episode (SUMO's assertions abort the process on some states): that episode is lost, the worker
+// is replaced for the next one. Any other error in a worker is a std::runtime_error. Workers end
+// when the pool does, or when the evaluating process dies.
 class SumoAgentPool {
  public:
   SumoAgentPool(int processes, SumoWorldLookup lookup);
@@ -54,7 +58,10 @@ class SumoAgentPool {
  private:
   friend class PooledSumoAgents;
   void release(Worker* worker);
+  void spawn(Worker& worker);  // a new process for `worker` (closing its old socket)
 
+  pid_t zygote_pid_ = -1;
+  int zygote_fd_ = -1;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::mutex mutex_;
   std::condition_variable freed_;
