@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <s2sim/policy/frame_socket.h>
 #include <s2sim/scenarios/episode_store.h>
 #include <s2sim/scenarios/scene_codec.h>
 #include <s2sim/sim/binary_fields.h>
@@ -27,13 +28,14 @@ static_assert(std::is_trivially_copyable_v<AgentState>);
 
 namespace {
 
-enum class Message : std::uint32_t {
+enum class Message : std::uint8_t {
   kStart = 1,  // scene bytes, log bytes ("" = the scene's own log)
   kStep,       // the ego now
   kEnd,
   kAgents,  // reply: [unrestored objects, on start] and the agents now
   kInputError,
   kError,
+  kSpawn,  // to the zygote: a new worker
 };
 
 // A reply that does not parse is a bug of this file, not bad input.
@@ -41,42 +43,34 @@ void check_read(const sim::BinaryReader& r) {
   if (!r.ok()) throw std::runtime_error("sumo agents worker: malformed message");
 }
 
-// false: the other end has gone (EOF, a reset or a broken pipe).
-bool send_all(int fd, const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    data += n;
-    size -= static_cast<std::size_t>(n);
+// Messages are frames of the policy protocol's socket (policy/frame_socket.h): the kind, then
+// the payload. No deadline: a worker may take as long as SUMO takes, and one that dies closes
+// its end.
+constexpr double kNoDeadline = -1.0;
+constexpr std::size_t kMaxMessageBytes = std::size_t{1} << 31;
+
+// false: the other end has gone.
+bool send_message(policy::remote::FrameSocket& socket, Message kind, std::string_view payload) {
+  std::vector<std::uint8_t> frame(1 + payload.size());
+  frame[0] = static_cast<std::uint8_t>(kind);
+  std::memcpy(frame.data() + 1, payload.data(), payload.size());
+  try {
+    socket.send_frame(frame, kNoDeadline);
+    return true;
+  } catch (const policy::remote::ConnectionError&) {
+    return false;
   }
-  return true;
 }
 
-bool receive_all(int fd, char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::recv(fd, data, size, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    data += n;
-    size -= static_cast<std::size_t>(n);
+bool receive_message(policy::remote::FrameSocket& socket, Message& kind, std::string& payload) {
+  try {
+    const std::vector<std::uint8_t> frame = socket.receive_frame(kMaxMessageBytes, kNoDeadline);
+    kind = static_cast<Message>(frame[0]);
+    payload.assign(reinterpret_cast<const char*>(frame.data()) + 1, frame.size() - 1);
+    return true;
+  } catch (const policy::remote::ConnectionError&) {
+    return false;
   }
-  return true;
-}
-
-bool send_message(int fd, Message kind, const std::string& payload) {
-  const std::uint32_t header[2] = {static_cast<std::uint32_t>(kind),
-                                   static_cast<std::uint32_t>(payload.size())};
-  return send_all(fd, reinterpret_cast<const char*>(header), sizeof header) &&
-         send_all(fd, payload.data(), payload.size());
-}
-
-bool receive_message(int fd, Message& kind, std::string& payload) {
-  std::uint32_t header[2];
-  if (!receive_all(fd, reinterpret_cast<char*>(header), sizeof header)) return false;
-  kind = static_cast<Message>(header[0]);
-  payload.resize(header[1]);
-  return receive_all(fd, payload.data(), payload.size());
 }
 
 std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
@@ -96,12 +90,13 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
 
 // The worker's loop: one episode's SumoAgents at a time, until the parent closes the socket.
 [[noreturn]] void serve(int fd, const SumoWorldLookup& lookup) {
+  policy::remote::FrameSocket socket(fd);
   std::unique_ptr<scenarios::Scene> scene;
   std::unique_ptr<scenarios::EpisodeLog> log;
   std::unique_ptr<SumoAgents> agents;
   Message kind{};
   std::string payload;
-  while (receive_message(fd, kind, payload)) {
+  while (receive_message(socket, kind, payload)) {
     Message reply = Message::kAgents;
     std::string body;
     try {
@@ -140,47 +135,51 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
       reply = Message::kError;
       body = e.what();
     }
-    if (!send_message(fd, reply, body)) break;
+    if (!send_message(socket, reply, body)) break;
   }
   agents.reset();
+  socket.close();
   // Not exit(): the parent's atexit handlers and static destructors are not the worker's.
   ::_exit(0);
 }
 
-// A descriptor and a pid over a Unix socket (SCM_RIGHTS).
+// A pid with room for one descriptor (SCM_RIGHTS): what the zygote sends for each new worker.
+// Built in place: the header points into the object.
+struct DescriptorMessage {
+  explicit DescriptorMessage(pid_t* pid) : data{pid, sizeof *pid} {
+    header.msg_iov = &data;
+    header.msg_iovlen = 1;
+    header.msg_control = control;
+    header.msg_controllen = sizeof control;
+  }
+  DescriptorMessage(const DescriptorMessage&) = delete;
+  DescriptorMessage& operator=(const DescriptorMessage&) = delete;
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int))] = {};
+  iovec data;
+  msghdr header{};
+};
+
 bool send_descriptor(int socket, int fd, pid_t pid) {
-  char control[CMSG_SPACE(sizeof(int))] = {};
-  iovec data{&pid, sizeof pid};
-  msghdr m{};
-  m.msg_iov = &data;
-  m.msg_iovlen = 1;
-  m.msg_control = control;
-  m.msg_controllen = sizeof control;
-  cmsghdr* c = CMSG_FIRSTHDR(&m);
+  DescriptorMessage m(&pid);
+  cmsghdr* c = CMSG_FIRSTHDR(&m.header);
   c->cmsg_level = SOL_SOCKET;
   c->cmsg_type = SCM_RIGHTS;
   c->cmsg_len = CMSG_LEN(sizeof(int));
   std::memcpy(CMSG_DATA(c), &fd, sizeof fd);
   ssize_t n;
   do {
-    n = ::sendmsg(socket, &m, MSG_NOSIGNAL);
+    n = ::sendmsg(socket, &m.header, MSG_NOSIGNAL);
   } while (n < 0 && errno == EINTR);
   return n == static_cast<ssize_t>(sizeof pid);
 }
 
 bool receive_descriptor(int socket, int& fd, pid_t& pid) {
-  char control[CMSG_SPACE(sizeof(int))] = {};
-  iovec data{&pid, sizeof pid};
-  msghdr m{};
-  m.msg_iov = &data;
-  m.msg_iovlen = 1;
-  m.msg_control = control;
-  m.msg_controllen = sizeof control;
+  DescriptorMessage m(&pid);
   ssize_t n;
   do {
-    n = ::recvmsg(socket, &m, MSG_CMSG_CLOEXEC);
+    n = ::recvmsg(socket, &m.header, MSG_CMSG_CLOEXEC);
   } while (n < 0 && errno == EINTR);
-  const cmsghdr* c = CMSG_FIRSTHDR(&m);
+  const cmsghdr* c = CMSG_FIRSTHDR(&m.header);
   if (n != static_cast<ssize_t>(sizeof pid) || !c || c->cmsg_type != SCM_RIGHTS) return false;
   std::memcpy(&fd, CMSG_DATA(c), sizeof fd);
   return true;
@@ -190,10 +189,12 @@ bool receive_descriptor(int socket, int& fd, pid_t& pid) {
 // work, that forks a worker for each request and hands back the worker's socket. Forking a
 // replacement worker from the multi-threaded evaluator itself could copy a lock some other
 // thread holds.
-[[noreturn]] void run_zygote(int control, const SumoWorldLookup& lookup) {
+[[noreturn]] void run_zygote(int control_fd, const SumoWorldLookup& lookup) {
   ::signal(SIGCHLD, SIG_IGN);  // workers are reaped by the kernel
-  char request = 0;
-  while (receive_all(control, &request, 1)) {
+  policy::remote::FrameSocket control(control_fd);
+  Message request{};
+  std::string unused;
+  while (receive_message(control, request, unused)) {
     int sv[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) break;
     const pid_t zygote = ::getpid();
@@ -201,11 +202,11 @@ bool receive_descriptor(int socket, int& fd, pid_t& pid) {
     if (pid == 0) {
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != zygote) ::_exit(0);
-      ::close(control);
+      control.close();
       ::close(sv[0]);
       serve(sv[1], lookup);
     }
-    const bool sent = pid > 0 && send_descriptor(control, sv[0], pid);
+    const bool sent = pid > 0 && send_descriptor(control.fd(), sv[0], pid);
     ::close(sv[0]);
     ::close(sv[1]);
     if (!sent) break;
@@ -217,14 +218,14 @@ bool receive_descriptor(int socket, int& fd, pid_t& pid) {
 
 struct SumoAgentPool::Worker {
   pid_t pid = -1;
-  int fd = -1;
+  policy::remote::FrameSocket socket;
   bool dead = false;
 
   // The reply to a request; throws for an error reply or a worker that has gone.
   std::string request(Message kind, const std::string& payload) {
     Message reply{};
     std::string body;
-    if (dead || !send_message(fd, kind, payload) || !receive_message(fd, reply, body)) {
+    if (dead || !send_message(socket, kind, payload) || !receive_message(socket, reply, body)) {
       dead = true;
       // SUMO's own assertions abort the process (Debian builds SUMO with them), so a scene can
       // end its worker: that scene's episode is lost, the next one gets a new worker.
@@ -266,7 +267,7 @@ class PooledSumoAgents final : public BackgroundAgents {
   }
 
   ~PooledSumoAgents() override {
-    if (!worker_->dead) send_message(worker_->fd, Message::kEnd, {});
+    if (!worker_->dead) send_message(worker_->socket, Message::kEnd, {});
     pool_.release(worker_);
   }
 
@@ -313,7 +314,7 @@ SumoAgentPool::SumoAgentPool(int processes, SumoWorldLookup lookup) {
     run_zygote(sv[1], lookup);
   }
   ::close(sv[1]);
-  zygote_fd_ = sv[0];
+  zygote_ = std::make_unique<policy::remote::FrameSocket>(sv[0]);
   for (int i = 0; i < std::max(1, processes); ++i) {
     auto w = std::make_unique<Worker>();
     spawn(*w);
@@ -324,22 +325,21 @@ SumoAgentPool::SumoAgentPool(int processes, SumoWorldLookup lookup) {
 
 SumoAgentPool::~SumoAgentPool() {
   for (const auto& w : workers_) {
-    if (w->fd >= 0) ::close(w->fd);  // the worker reads EOF and exits
+    w->socket.close();  // the worker reads EOF and exits
   }
-  ::close(zygote_fd_);  // so does the zygote
+  zygote_->close();  // so does the zygote
   if (zygote_pid_ > 0) ::waitpid(zygote_pid_, nullptr, 0);
 }
 
 void SumoAgentPool::spawn(Worker& worker) {
-  if (worker.fd >= 0) ::close(worker.fd);
-  worker = Worker{};
-  const char request = 1;
+  worker.socket.close();
+  worker.dead = false;
   int fd = -1;
   pid_t pid = -1;
-  if (!send_all(zygote_fd_, &request, 1) || !receive_descriptor(zygote_fd_, fd, pid)) {
+  if (!send_message(*zygote_, Message::kSpawn, {}) || !receive_descriptor(zygote_->fd(), fd, pid)) {
     throw std::runtime_error("sumo agents: the process that starts the workers has gone");
   }
-  worker.fd = fd;
+  worker.socket = policy::remote::FrameSocket(fd);
   worker.pid = pid;
 }
 

@@ -12,6 +12,10 @@
 #include <s2sim/closed_loop/background_agents.h>
 #include <s2sim/closed_loop/sumo_agents.h>
 
+namespace s2sim::policy::remote {
+class FrameSocket;
+}
+
 namespace s2sim::closed_loop {
 
 // What a worker needs besides the scene and its log to start an episode's sumo agents: the map
@@ -61,7 +65,7 @@ class SumoAgentPool {
   void spawn(Worker& worker);  // a new process for `worker` (closing its old socket)
 
   pid_t zygote_pid_ = -1;
-  int zygote_fd_ = -1;
+  std::unique_ptr<policy::remote::FrameSocket> zygote_;  // requests for new workers
   std::vector<std::unique_ptr<Worker>> workers_;
   std::mutex mutex_;
   std::condition_variable freed_;
