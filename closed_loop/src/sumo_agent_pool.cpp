@@ -53,7 +53,7 @@ constexpr std::size_t kMaxMessageBytes = std::size_t{1} << 31;
 bool send_message(policy::remote::FrameSocket& socket, Message kind, std::string_view payload) {
   std::vector<std::uint8_t> frame(1 + payload.size());
   frame[0] = static_cast<std::uint8_t>(kind);
-  std::memcpy(frame.data() + 1, payload.data(), payload.size());
+  if (!payload.empty()) std::memcpy(frame.data() + 1, payload.data(), payload.size());
   try {
     socket.send_frame(frame, kNoDeadline);
     return true;
