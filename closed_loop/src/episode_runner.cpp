@@ -120,7 +120,8 @@ Episode run_episode(const EpisodeWorld& world, policy::Policy& policy, Backgroun
       const scenarios::Scene view = scene_at_step(scene, log, episode.ego, episode.agents, k);
       std::optional<scoring::PreparedScene> prepared;
       if (prepare)
-        prepared = scoring::prepare_scene(view, *world.map, scoring::ScorerVersion::kNavsimV1);
+        prepared =
+            scoring::prepare_recentred_scene(view, *world.map, scoring::ScorerVersion::kNavsimV1);
       policy::PrivilegedSceneInputs privileged;
       privileged.map = world.map;
       if (prepared) {

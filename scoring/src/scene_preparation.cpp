@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -102,9 +103,11 @@ bool red_at(const RedAt& lights, const std::string& connector, int sample) {
   return it != lights.end() && it->second->red[static_cast<std::size_t>(sample)];
 }
 
-// prepare_scene, planning PDM-Closed unless `known_pdm_closed` holds its trajectory.
+// prepare_scene, planning PDM-Closed unless `known_pdm_closed` holds its trajectory; a starting
+// lane farther than `max_starting_lane_distance_m` from the ego fails the scene.
 PreparedScene prepare(const scenarios::Scene& scene, const maps::Map& map, ScorerVersion version,
-                      std::span<const sim::Pose2> known_pdm_closed) {
+                      std::span<const sim::Pose2> known_pdm_closed,
+                      double max_starting_lane_distance_m) {
   if (scene.map_name != map.name()) {
     fail(scene, "is on map '" + scene.map_name + "', but map '" + map.name() + "' was given");
   }
@@ -197,10 +200,10 @@ PreparedScene prepare(const scenarios::Scene& scene, const maps::Map& map, Score
   // PDM-Closed's starting lane and centreline.
   const std::optional<StartingLane> start = starting_lane(map, *drivable, c.ego, route_lanes);
   if (!start) fail(scene, "its route has no lanes on map '" + map.name() + "'");
-  if (start->footprint_distance_m > kMaxStartingLaneDistance_m) {
+  if (start->footprint_distance_m > max_starting_lane_distance_m) {
     fail(scene, "the ego is " + std::to_string(start->footprint_distance_m) +
                     " m from the nearest lane of its route (more than " +
-                    std::to_string(kMaxStartingLaneDistance_m) + " m)");
+                    std::to_string(max_starting_lane_distance_m) + " m)");
   }
   const maps::Lane& start_lane = map.lanes()[start->lane];
   out.starting_lane = start_lane.id;
@@ -252,7 +255,12 @@ PreparedScene prepare(const scenarios::Scene& scene, const maps::Map& map, Score
 
 PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
                             ScorerVersion version) {
-  return prepare(scene, map, version, {});
+  return prepare(scene, map, version, {}, kMaxStartingLaneDistance_m);
+}
+
+PreparedScene prepare_recentred_scene(const scenarios::Scene& scene, const maps::Map& map,
+                                      ScorerVersion version) {
+  return prepare(scene, map, version, {}, std::numeric_limits<double>::infinity());
 }
 
 PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
@@ -261,7 +269,7 @@ PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
   if (known_pdm_closed_trajectory.empty()) {
     throw std::invalid_argument("prepare_scene: the known PDM-Closed trajectory is empty");
   }
-  return prepare(scene, map, version, known_pdm_closed_trajectory);
+  return prepare(scene, map, version, known_pdm_closed_trajectory, kMaxStartingLaneDistance_m);
 }
 
 }  // namespace s2sim::scoring

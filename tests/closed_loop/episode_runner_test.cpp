@@ -1,9 +1,13 @@
 // The episode loop on hand-built scenes: one plan reproduces the NAVSIM v1 rollout exactly, the
 // policy is asked once per replanning period, and the horizon stops where the log does.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <s2sim/closed_loop/episode_runner.h>
 #include <s2sim/policy/builtin_policies.h>
+#include <s2sim/policy/plugin_abi.h>
 #include <s2sim/scoring/scene_preparation.h>
 #include <s2sim/scoring/scene_scorer.h>
 #include <s2sim/sim/input_error.h>
@@ -126,6 +130,43 @@ TEST(EpisodeRunner, ObservationsSeeTheSimulatedEgoNotTheLog) {
   ASSERT_EQ(probe.speeds.size(), 2u);
   EXPECT_FLOAT_EQ(probe.speeds[0], 8.0f);
   EXPECT_LT(probe.speeds[1], 7.0);
+}
+
+TEST(EpisodeRunner, AnEgoThatStraysFromItsRouteKeepsGettingACentreline) {
+  // A privileged policy that keeps veering right is after 3.5 s more than 5 m (the stored
+  // scenes' limit) from its route; the re-centred scenes are still prepared, so every
+  // replan sees the route centreline and the episode runs its full length.
+  const test::TestEpisode e = straight_episode(100.0, 8.0, 15.0);
+  const maps::Map& map = test::straight_map();
+  struct Veering final : policy::Policy {
+    Veering() {
+      info_.name = "veering";
+      info_.inputs = S2SIM_INPUT_PRIVILEGED_MAP;
+    }
+    policy::PolicyInfo info_;
+    std::vector<double> centreline_distances_m;
+    const policy::PolicyInfo& info() const override { return info_; }
+    policy::Plan plan(const policy::Observation& obs) override {
+      // The centreline is in the ego frame: its nearest point's distance is the ego's offset.
+      double nearest = 1e9;
+      const std::vector<double>& xy = obs.map.value().centerline_xy;
+      for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
+        nearest = std::min(nearest, std::hypot(xy[i], xy[i + 1]));
+      }
+      centreline_distances_m.push_back(nearest);
+      std::vector<sim::Pose2> poses;
+      for (int i = 1; i <= 8; ++i) poses.push_back({4.0 * i, -0.5 * i, -0.12});
+      return {poses, 0.5};
+    }
+  } veering;
+  auto agents = make_log_agents(e.log);
+  const Episode episode =
+      run_episode({&e.scene, &e.log, &map}, veering, *agents, {.horizon_s = 6.0});
+  ASSERT_EQ(episode.num_steps(), 60);
+  ASSERT_EQ(veering.centreline_distances_m.size(), 12u);
+  EXPECT_LT(veering.centreline_distances_m.front(), 0.5);
+  EXPECT_GT(veering.centreline_distances_m.back(), 10.0);
+  EXPECT_LT(episode.ego.back().y, test::kLaneY - 12.0);
 }
 
 }  // namespace

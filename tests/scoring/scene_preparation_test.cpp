@@ -370,6 +370,29 @@ TEST_F(SignalisedT, ScenesThatCannotBePreparedNameTheScene) {
   EXPECT_EQ(error_of(no_route), "scene 00112233445566ff: has no route");
 }
 
+TEST_F(SignalisedT, ARecentredSceneFarFromItsRouteStillPlansBackToIt) {
+  // 8 m beside the eastbound lane (y = -1.6), parallel to it: a stored scene is refused, a
+  // closed-loop view of where a policy drove the ego is prepared from the nearest route lane.
+  Scene strayed = straight_scene(-60.0, 8.0);
+  for (auto& e : strayed.ego) e.y = -9.6;
+  EXPECT_THROW(prepare_scene(strayed, map(), kV1), InputError);
+  const PreparedScene p = prepare_recentred_scene(strayed, map(), kV1);
+  EXPECT_EQ(p.starting_lane, prepare_scene(straight_scene(-60.0, 8.0), map(), kV1).starting_lane);
+  ASSERT_EQ(p.context.pdm_closed_trajectory.size(), 51u);
+  // PDM-Closed's proposals are poses along the centreline (or 1 m beside it), so its plan leads
+  // back onto the lane; the tracker then closes the 8 m.
+  for (const sim::Pose2& pose : p.context.pdm_closed_trajectory) EXPECT_NEAR(pose.y, -1.6, 1.0);
+  // Near the route, both preparations are the same.
+  const PreparedScene near = prepare_recentred_scene(straight_scene(), map(), kV1);
+  const PreparedScene stored = prepare_scene(straight_scene(), map(), kV1);
+  ASSERT_EQ(near.context.pdm_closed_trajectory.size(), stored.context.pdm_closed_trajectory.size());
+  for (std::size_t i = 0; i < near.context.pdm_closed_trajectory.size(); ++i) {
+    EXPECT_EQ(near.context.pdm_closed_trajectory[i].x, stored.context.pdm_closed_trajectory[i].x);
+    EXPECT_EQ(near.context.pdm_closed_trajectory[i].y, stored.context.pdm_closed_trajectory[i].y);
+  }
+  EXPECT_EQ(near.context.centerline.size(), stored.context.centerline.size());
+}
+
 TEST_F(SignalisedT, AViewOfTheMapAnswersLikeAnIndexOfItsOwn) {
   Scene s = straight_scene(-20.0, 9.0);
   s.objects.push_back(track("car", scenarios::ObjectType::kVehicle, 0, 65, -5, -1.6, 6, 0, 0));

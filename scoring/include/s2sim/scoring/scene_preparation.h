@@ -44,6 +44,12 @@ PreparedScene prepare_scene(const scenarios::Scene& scene, const maps::Map& map,
                             ScorerVersion version,
                             std::span<const sim::Pose2> known_pdm_closed_trajectory);
 
+// The same for a scene re-centred where a closed-loop policy has driven the ego: the starting
+// lane is NAVSIM's at any distance, so an ego that has strayed from its route gets a centreline
+// back to it (PDM-Closed plans towards it) and the episode is scored, not lost.
+PreparedScene prepare_recentred_scene(const scenarios::Scene& scene, const maps::Map& map,
+                                      ScorerVersion version);
+
 // The route lane farther than this from the ego footprint makes a scene unpreparable: NAVSIM
 // would plan along a centreline that is not where the ego is.
 inline constexpr double kMaxStartingLaneDistance_m = 5.0;
