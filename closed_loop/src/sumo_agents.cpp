@@ -109,6 +109,12 @@ SumoAgents::SumoAgents(const scenarios::Scene& scene, const scenarios::EpisodeLo
     options.end_s = t0_s + log.horizon_s() + 10.0;
     options.lateral_resolution_m = config.lateral_resolution_m;
     options.description = "the log " + scene.log_name + " of scene " + scene.token;
+    // Only the log's tracks are recorded (load() drops the rest): reading just those spares
+    // SUMO a visit of every lane of the network each step.
+    options.reported_actor_ids.emplace();
+    for (const scenarios::EpisodeObjectTrack& t : log.objects) {
+      if (scenarios::is_agent(t.type)) options.reported_actor_ids->push_back(t.token);
+    }
     session_ = std::make_unique<scenarios::SumoSession>(options);
     for (const std::string& lane : config.closed_lanes) session_->close_lane(lane);
     for (const scenarios::PedestrianWalk& walk : config.walks) {

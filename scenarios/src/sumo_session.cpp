@@ -64,6 +64,7 @@ struct SumoSession::Impl {
   std::string directory;  // SUMO's error log
   std::string anchor;     // the junction whose unbounded context subscription reports everyone
   bool subscribed = false;
+  std::optional<std::unordered_set<std::string>> reported;  // unset: every actor
   double time_s = 0.0;
   std::vector<SumoActorState> actors;
   std::vector<SumoTrafficLightState> traffic_lights;
@@ -80,24 +81,99 @@ struct SumoSession::Impl {
     g_session_live = false;
   }
 
+  bool is_reported(const std::string& id) const { return !reported || reported->count(id) > 0; }
+
+  // The actors through the getters, in id order as a step's context subscription reports them.
+  // `on_lanes_only` drops vehicles off the lanes (parked in a parking area, teleporting), which
+  // the context subscription does not see either.
+  void read_with_getters(bool on_lanes_only) {
+    actors.clear();
+    for (const std::string& id : libsumo::Vehicle::getIDList()) {
+      if (!is_reported(id)) continue;
+      SumoActorState s;
+      s.id = id;
+      s.lane_id = libsumo::Vehicle::getLaneID(id);
+      if (on_lanes_only && s.lane_id.empty()) continue;
+      const libsumo::TraCIPosition pos = libsumo::Vehicle::getPosition(id);
+      s.x = pos.x;
+      s.y = pos.y;
+      s.angle_deg = libsumo::Vehicle::getAngle(id);
+      s.speed_mps = libsumo::Vehicle::getSpeed(id);
+      s.acceleration_mps2 = libsumo::Vehicle::getAcceleration(id);
+      s.lane_position_m = libsumo::Vehicle::getLanePosition(id);
+      s.route_index = libsumo::Vehicle::getRouteIndex(id);
+      s.stop_state = libsumo::Vehicle::getStopState(id);
+      actors.push_back(std::move(s));
+    }
+    for (const std::string& id : libsumo::Person::getIDList()) {
+      if (!is_reported(id)) continue;
+      SumoActorState s;
+      s.id = id;
+      s.is_person = true;
+      const libsumo::TraCIPosition pos = libsumo::Person::getPosition(id);
+      s.x = pos.x;
+      s.y = pos.y;
+      s.angle_deg = libsumo::Person::getAngle(id);
+      s.speed_mps = libsumo::Person::getSpeed(id);
+      s.lane_id = libsumo::Person::getRoadID(id);
+      s.lane_position_m = libsumo::Person::getLanePosition(id);
+      actors.push_back(std::move(s));
+    }
+    std::sort(actors.begin(), actors.end(),
+              [](const SumoActorState& a, const SumoActorState& b) { return a.id < b.id; });
+  }
+
+  // The actors of the step's unbounded context subscription (vehicles and persons together).
+  void read_context_results() {
+    const auto results = libsumo::Junction::getContextSubscriptionResults(anchor);
+    // The context results hold vehicles and persons together; tell them apart by domain.
+    const std::vector<std::string> persons = libsumo::Person::getIDList();
+    const std::unordered_set<std::string> is_person(persons.begin(), persons.end());
+    actors.clear();
+    actors.reserve(results.size());
+    for (const auto& [id, values] : results) {
+      SumoActorState s;
+      s.id = id;
+      s.is_person = is_person.count(id) > 0;
+      const auto pos = as_position(values);
+      s.x = pos.x;
+      s.y = pos.y;
+      s.angle_deg = as_double(values, libsumo::VAR_ANGLE);
+      s.speed_mps = as_double(values, libsumo::VAR_SPEED);
+      if (!s.is_person) {
+        s.acceleration_mps2 = as_double(values, libsumo::VAR_ACCELERATION);
+        s.lane_id = as_string(values, libsumo::VAR_LANE_ID);
+        s.lane_position_m = as_double(values, libsumo::VAR_LANEPOSITION);
+        s.route_index = as_int(values, libsumo::VAR_ROUTE_INDEX);
+        s.stop_state = as_int(values, libsumo::VAR_STOPSTATE);
+      } else {
+        s.lane_id = as_string(values, libsumo::VAR_ROAD_ID);
+        s.lane_position_m = as_double(values, libsumo::VAR_LANEPOSITION);
+      }
+      actors.push_back(std::move(s));
+    }
+  }
+
   void subscribe() {
-    // One context subscription with an unbounded radius reports every vehicle and person each
-    // step without per-actor calls.
-    libsumo::Junction::subscribeContext(
-        anchor, libsumo::CMD_GET_VEHICLE_VARIABLE, 1e9,
-        {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
-         libsumo::VAR_LANE_ID, libsumo::VAR_LANEPOSITION, libsumo::VAR_ROUTE_INDEX,
-         libsumo::VAR_STOPSTATE});
-    libsumo::Junction::subscribeContext(
-        anchor, libsumo::CMD_GET_PERSON_VARIABLE, 1e9,
-        {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_ROAD_ID,
-         libsumo::VAR_LANEPOSITION});
+    subscribed = true;
+    if (!reported) {
+      // One context subscription with an unbounded radius reports every vehicle and person
+      // each step without per-actor calls.
+      libsumo::Junction::subscribeContext(
+          anchor, libsumo::CMD_GET_VEHICLE_VARIABLE, 1e9,
+          {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
+           libsumo::VAR_LANE_ID, libsumo::VAR_LANEPOSITION, libsumo::VAR_ROUTE_INDEX,
+           libsumo::VAR_STOPSTATE});
+      libsumo::Junction::subscribeContext(
+          anchor, libsumo::CMD_GET_PERSON_VARIABLE, 1e9,
+          {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_ROAD_ID,
+           libsumo::VAR_LANEPOSITION});
+    }
     traffic_lights.clear();
     for (const std::string& tl : libsumo::TrafficLight::getIDList()) {
       libsumo::TrafficLight::subscribe(tl, {libsumo::TL_RED_YELLOW_GREEN_STATE});
       traffic_lights.push_back({tl, {}});
     }
-    subscribed = true;
   }
 };
 
@@ -170,6 +246,9 @@ SumoSession::SumoSession(const SumoSessionOptions& in) {
   const std::vector<std::string> junctions = libsumo::Junction::getIDList();
   if (junctions.empty()) throw InputError(in.net_file + ": network without junctions");
   impl_->anchor = junctions.front();
+  if (in.reported_actor_ids) {
+    impl_->reported.emplace(in.reported_actor_ids->begin(), in.reported_actor_ids->end());
+  }
   impl_->time_s = in.begin_s;
 }
 
@@ -181,32 +260,10 @@ void SumoSession::step_to(double time_s) {
   if (!impl_->subscribed) impl_->subscribe();
   libsumo::Simulation::step(time_s);
   impl_->time_s = time_s;
-  const auto results = libsumo::Junction::getContextSubscriptionResults(impl_->anchor);
-  // The context results hold vehicles and persons together; tell them apart by domain.
-  const std::vector<std::string> persons = libsumo::Person::getIDList();
-  const std::unordered_set<std::string> is_person(persons.begin(), persons.end());
-  impl_->actors.clear();
-  impl_->actors.reserve(results.size());
-  for (const auto& [id, values] : results) {
-    SumoActorState s;
-    s.id = id;
-    s.is_person = is_person.count(id) > 0;
-    const auto pos = as_position(values);
-    s.x = pos.x;
-    s.y = pos.y;
-    s.angle_deg = as_double(values, libsumo::VAR_ANGLE);
-    s.speed_mps = as_double(values, libsumo::VAR_SPEED);
-    if (!s.is_person) {
-      s.acceleration_mps2 = as_double(values, libsumo::VAR_ACCELERATION);
-      s.lane_id = as_string(values, libsumo::VAR_LANE_ID);
-      s.lane_position_m = as_double(values, libsumo::VAR_LANEPOSITION);
-      s.route_index = as_int(values, libsumo::VAR_ROUTE_INDEX);
-      s.stop_state = as_int(values, libsumo::VAR_STOPSTATE);
-    } else {
-      s.lane_id = as_string(values, libsumo::VAR_ROAD_ID);
-      s.lane_position_m = as_double(values, libsumo::VAR_LANEPOSITION);
-    }
-    impl_->actors.push_back(std::move(s));
+  if (impl_->reported) {
+    impl_->read_with_getters(/*on_lanes_only=*/true);
+  } else {
+    impl_->read_context_results();
   }
   for (SumoTrafficLightState& tl : impl_->traffic_lights) {
     const auto r = libsumo::TrafficLight::getSubscriptionResults(tl.id);
@@ -393,38 +450,7 @@ void SumoSession::add_person(const std::string& id, const std::string& type_id,
 }
 
 void SumoSession::read_state_now() {
-  impl_->actors.clear();
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
-    SumoActorState s;
-    s.id = id;
-    const libsumo::TraCIPosition pos = libsumo::Vehicle::getPosition(id);
-    s.x = pos.x;
-    s.y = pos.y;
-    s.angle_deg = libsumo::Vehicle::getAngle(id);
-    s.speed_mps = libsumo::Vehicle::getSpeed(id);
-    s.acceleration_mps2 = libsumo::Vehicle::getAcceleration(id);
-    s.lane_id = libsumo::Vehicle::getLaneID(id);
-    s.lane_position_m = libsumo::Vehicle::getLanePosition(id);
-    s.route_index = libsumo::Vehicle::getRouteIndex(id);
-    s.stop_state = libsumo::Vehicle::getStopState(id);
-    impl_->actors.push_back(std::move(s));
-  }
-  for (const std::string& id : libsumo::Person::getIDList()) {
-    SumoActorState s;
-    s.id = id;
-    s.is_person = true;
-    const libsumo::TraCIPosition pos = libsumo::Person::getPosition(id);
-    s.x = pos.x;
-    s.y = pos.y;
-    s.angle_deg = libsumo::Person::getAngle(id);
-    s.speed_mps = libsumo::Person::getSpeed(id);
-    s.lane_id = libsumo::Person::getRoadID(id);
-    s.lane_position_m = libsumo::Person::getLanePosition(id);
-    impl_->actors.push_back(std::move(s));
-  }
-  // In id order, as a step's context subscription reports them.
-  std::sort(impl_->actors.begin(), impl_->actors.end(),
-            [](const SumoActorState& a, const SumoActorState& b) { return a.id < b.id; });
+  impl_->read_with_getters(/*on_lanes_only=*/false);
   if (impl_->traffic_lights.empty()) {
     for (const std::string& tl : libsumo::TrafficLight::getIDList()) {
       impl_->traffic_lights.push_back({tl, {}});

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -99,6 +100,53 @@ TEST(SumoSession, VehiclesWithinARadiusOfAPoint) {
   EXPECT_EQ(ids(sumo.vehicles_within(200.0, -1.6, 150.0)),
             (std::vector<std::string>{"far", "near"}));
   EXPECT_TRUE(sumo.vehicles_within(800.0, -1.6, 50.0).empty());
+}
+
+TEST(SumoSession, ReportsOnlyTheListedActorsAndTheirStatesUnchanged) {
+  // Three cars, "late" added after two steps; listing "lead" and "late" reports exactly their
+  // states of the unlisted session, step by step, and never "other".
+  const auto run = [](std::optional<std::vector<std::string>> listed) {
+    testing::TempDir dir;
+    SumoSessionOptions options = straight_road(dir);
+    options.reported_actor_ids = std::move(listed);
+    SumoSession sumo(options);
+    sumo.add_vehicle({"lead", "car", {"AB", "BC"}, 1, 120.0, 8.0});
+    sumo.add_vehicle({"other", "car", {"AB", "BC"}, 1, 60.0, 12.0});
+    std::vector<std::vector<SumoActorState>> steps;
+    for (int k = 1; k <= 30; ++k) {
+      if (k == 3) sumo.add_vehicle({"late", "car", {"AB", "BC"}, 1, 20.0, 14.0});
+      sumo.step_to(0.1 * k);
+      steps.push_back(sumo.actors());
+    }
+    return steps;
+  };
+  const auto all = run(std::nullopt);
+  const auto listed = run(std::vector<std::string>{"lead", "late", "never_there"});
+  ASSERT_EQ(all.size(), listed.size());
+  int late_seen = 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    std::vector<const SumoActorState*> expected;
+    for (const SumoActorState& a : all[k]) {
+      if (a.id != "other") expected.push_back(&a);
+    }
+    ASSERT_EQ(listed[k].size(), expected.size()) << "step " << k;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const SumoActorState& a = *expected[i];
+      const SumoActorState& b = listed[k][i];
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.x, b.x);
+      EXPECT_EQ(a.y, b.y);
+      EXPECT_EQ(a.angle_deg, b.angle_deg);
+      EXPECT_EQ(a.speed_mps, b.speed_mps);
+      EXPECT_EQ(a.acceleration_mps2, b.acceleration_mps2);
+      EXPECT_EQ(a.lane_id, b.lane_id);
+      EXPECT_EQ(a.lane_position_m, b.lane_position_m);
+      EXPECT_EQ(a.route_index, b.route_index);
+      late_seen += a.id == "late";
+    }
+  }
+  EXPECT_GE(late_seen, 25);
+  EXPECT_EQ(all.back().size(), 3u);
 }
 
 TEST(SumoSession, OneLiveSessionPerProcess) {

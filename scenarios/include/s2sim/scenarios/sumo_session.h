@@ -39,6 +39,11 @@ struct SumoSessionOptions {
   double lateral_resolution_m = kLateralResolution_m;
   // Names the simulation in errors: "<net_file>: SUMO cannot load <description>: ...".
   std::string description = "the network";
+  // The actors actors() reports. Unset: every vehicle and person, through one context
+  // subscription whose unbounded range makes SUMO visit every lane of the network each step
+  // (mining needs them all). Set: only the listed ids that are present, read one by one, which
+  // costs what the list costs; a closed-loop episode lists the log's tracks near the ego.
+  std::optional<std::vector<std::string>> reported_actor_ids;
 };
 
 // A vehicle or person after the last step, in SUMO's conventions: the front-bumper centre
