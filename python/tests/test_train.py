@@ -127,9 +127,17 @@ def test_config_errors_name_the_file_and_key(tmp_path: Path) -> None:
     path.write_text("{oops")
     with pytest.raises(TrainConfigError, match=r"bad\.json: not valid JSON"):
         load_config(str(path))
+    configs = Path(__file__).parents[1] / "s2sim" / "train" / "configs"
     for name in ("ego_mlp.json", "transfuser_mini.json", "transfuser.json", "s2vla_tiny.json"):
-        shipped = Path(__file__).parents[1] / "s2sim" / "train" / "configs" / name
-        assert load_config(str(shipped))["model"]["name"] in ("ego_mlp", "transfuser-mini", "transfuser", "s2vla-tiny")
+        assert load_config(str(configs / name))["model"]["name"] in ("ego_mlp", "transfuser-mini", "transfuser", "s2vla-tiny")
+    # The Table II ablations differ from s2vla_tiny.json only in the switch and the run folder.
+    full = load_config(str(configs / "s2vla_tiny.json"))
+    for ablation in ("text", "semantic", "spatial"):
+        config = load_config(str(configs / f"s2vla_tiny_{ablation}.json"))
+        assert config["model"] == {"name": "s2vla-tiny", "ablation": ablation}
+        assert config["out"] == f"results/train/s2vla_tiny_{ablation}"
+        assert {k: v for k, v in config.items() if k not in ("model", "out")} == {
+            k: v for k, v in full.items() if k not in ("model", "out")}
 
 
 def test_learning_rate_warm_up_and_cosine() -> None:
