@@ -55,6 +55,8 @@ void prepare_folder(const fs::path& out, const ordered_json& spec) {
   if (fs::exists(spec_file)) {
     const nlohmann::json earlier = json_input::parse_file(spec_file.string());
     for (const auto& [key, value] : spec.items()) {
+      // The store's path is a record, not an identity: split_hash says which store it is.
+      if (key == "split") continue;
       if (!earlier.contains(key) || earlier[key].dump() != value.dump()) {
         throw InputError("--out " + out.string() + ": holds an export with " + key + " " +
                          (earlier.contains(key) ? earlier[key].dump() : "unset") + ", not " +
