@@ -80,6 +80,7 @@ def test_trainer_smoke_loss_falls_csv_png_checkpoint_resume_and_determinism(samp
     assert agent.checkpoint().sha256 == summary["checkpoint_sha256"]
     config = json.loads((out / "checkpoints" / "step-0000006" / "config.json").read_text())
     assert config["trained"] is True and config["training"]["steps"] == 6 and config["hidden_layer_dim"] == 32
+    assert "split_hash" not in config["training"]  # synthetic samples come from no split
     # A run killed at step 5 (last checkpoint at 4) and resumed logs the very same losses as the
     # uninterrupted run, and ends with the same weights.
     class Killed(Exception):
@@ -199,3 +200,16 @@ def test_png_pixels_decode_back() -> None:
     assert png[37:41] == b"IDAT"
     raw = np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(2, 1 + 9)
     assert raw[:, 0].tolist() == [0, 0] and raw[1, 7:10].tolist() == [10, 20, 30]
+
+
+def test_checkpoints_record_the_split_their_samples_were_exported_from(tmp_path: Path) -> None:
+    write_synthetic_samples(tmp_path / "train", "ego_mlp", 16, seed=1, shard_size=16)
+    (tmp_path / "train" / "export.json").write_text(json.dumps(
+        {"format": "s2sim-samples-export", "features": "ego_mlp", "split": "navtrain.sqlite",
+         "split_hash": "57d385f0" * 8, "every": 3, "s2sim_version": "0.1.0"}))
+    config = run_config(tmp_path, "run")
+    config["data"]["val"] = None
+    summary = train(config, log=io.StringIO())
+    written = json.loads((Path(summary["checkpoint"]).parent / "config.json").read_text())["training"]
+    assert written["split_hash"] == "57d385f0" * 8
+    assert (written["features"], written["every"], written["s2sim_version"]) == ("ego_mlp", 3, "0.1.0")

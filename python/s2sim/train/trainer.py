@@ -116,6 +116,17 @@ class _Log:
         plot_losses(path, [(s, v) for s, split, v in self.rows if split == "train"], [(s, v) for s, split, v in self.rows if split == "val"])
 
 
+def samples_origin(path: str) -> dict[str, Any]:
+    """What an exported sample folder was made from (its export.json): the split's hash, the
+    feature set and the subsampling; empty for folders without one (synthetic samples)."""
+    spec = Path(path) / "export.json"
+    if not spec.is_file():
+        return {}
+    with open(spec, encoding="utf-8") as f:
+        doc = json.load(f)
+    return {k: doc[k] for k in ("split_hash", "features", "every", "s2sim_version") if k in doc}
+
+
 def latest_checkpoint(out: Path) -> Optional[Path]:
     pointer = out / "checkpoints" / LAST
     if not pointer.is_file():
@@ -217,7 +228,8 @@ def train(config: dict[str, Any], restart: bool = False, log: Optional[TextIO] =
         folder = out / "checkpoints" / f"step-{step:07d}"
         ckpt_config = checkpoint_config(model, config["model"], num_poses, interval)
         ckpt_config["trained"] = True
-        ckpt_config["training"] = {"steps": step, "seed": config["seed"], "data": config["data"]["train"], "samples": len(dataset)}
+        ckpt_config["training"] = {"steps": step, "seed": config["seed"], "data": config["data"]["train"], "samples": len(dataset),
+                                   **samples_origin(config["data"]["train"])}
         checkpoint = save_checkpoint(folder, model.state_dict(), ckpt_config)
         torch.save({"optimizer": optimizer.state_dict(), "step": step, "torch_rng": torch.get_rng_state(),
                     "cuda_rng": torch.cuda.get_rng_state_all() if device.type == "cuda" else None,
