@@ -109,9 +109,9 @@ class SumoSession {
   void step_to(double time_s);
   double time_s() const;
 
-  // Every vehicle and person, by id (vehicles and persons together).
+  // Every vehicle and person (only the listed ones with `reported_actor_ids`), by id.
   const std::vector<SumoActorState>& actors() const;
-  // Vehicles (no persons) whose front bumper is within `radius_m` of (x, y), by id.
+  // The vehicles of actors() (no persons) whose front bumper is within `radius_m` of (x, y).
   std::vector<SumoActorState> vehicles_within(double x, double y, double radius_m) const;
   // Every traffic light, by id, with its state after the last step.
   const std::vector<SumoTrafficLightState>& traffic_lights() const;
