@@ -178,9 +178,9 @@ TEST_F(DatasetCli, AKilledExportResumesWithoutRewritingFinishedShards) {
             "6 6 (9, 3, 56, 56)\n");
   // The store is known by its split hash, not by how its path is spelled: the same store through
   // another path is the same export (every shard kept), not a refused one.
-  const Result respelled = run("dataset export --split " + (*dir_ / "." / "tiny.sqlite").string() +
-                               " --out " + out.string() + " --features s2vla --resolution 56 " +
-                               "--shard-size 1");
+  const Result respelled =
+      run("dataset export --split " + (*dir_ / "." / "tiny.sqlite").string() + " --out " +
+          out.string() + " --features s2vla --resolution 56 " + "--shard-size 1");
   ASSERT_EQ(respelled.exit_code, 0) << respelled.err;
   EXPECT_NE(respelled.out.find("0 shards written, 6 kept"), std::string::npos) << respelled.out;
   // Another spec into the same folder is refused, naming what differs.
