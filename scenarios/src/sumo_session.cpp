@@ -58,6 +58,19 @@ std::string join(const std::vector<std::string>& list) {
   return out;
 }
 
+// What vehicles and persons both have, through the getters of their libsumo domain.
+template <class Domain>
+SumoActorState moving_state(const std::string& id) {
+  SumoActorState s;
+  s.id = id;
+  const libsumo::TraCIPosition pos = Domain::getPosition(id);
+  s.x = pos.x;
+  s.y = pos.y;
+  s.angle_deg = Domain::getAngle(id);
+  s.speed_mps = Domain::getSpeed(id);
+  return s;
+}
+
 }  // namespace
 
 struct SumoSession::Impl {
@@ -90,15 +103,10 @@ struct SumoSession::Impl {
     actors.clear();
     for (const std::string& id : libsumo::Vehicle::getIDList()) {
       if (!is_reported(id)) continue;
-      SumoActorState s;
-      s.id = id;
-      s.lane_id = libsumo::Vehicle::getLaneID(id);
-      if (on_lanes_only && s.lane_id.empty()) continue;
-      const libsumo::TraCIPosition pos = libsumo::Vehicle::getPosition(id);
-      s.x = pos.x;
-      s.y = pos.y;
-      s.angle_deg = libsumo::Vehicle::getAngle(id);
-      s.speed_mps = libsumo::Vehicle::getSpeed(id);
+      std::string lane_id = libsumo::Vehicle::getLaneID(id);
+      if (on_lanes_only && lane_id.empty()) continue;
+      SumoActorState s = moving_state<libsumo::Vehicle>(id);
+      s.lane_id = std::move(lane_id);
       s.acceleration_mps2 = libsumo::Vehicle::getAcceleration(id);
       s.lane_position_m = libsumo::Vehicle::getLanePosition(id);
       s.route_index = libsumo::Vehicle::getRouteIndex(id);
@@ -107,14 +115,8 @@ struct SumoSession::Impl {
     }
     for (const std::string& id : libsumo::Person::getIDList()) {
       if (!is_reported(id)) continue;
-      SumoActorState s;
-      s.id = id;
+      SumoActorState s = moving_state<libsumo::Person>(id);
       s.is_person = true;
-      const libsumo::TraCIPosition pos = libsumo::Person::getPosition(id);
-      s.x = pos.x;
-      s.y = pos.y;
-      s.angle_deg = libsumo::Person::getAngle(id);
-      s.speed_mps = libsumo::Person::getSpeed(id);
       s.lane_id = libsumo::Person::getRoadID(id);
       s.lane_position_m = libsumo::Person::getLanePosition(id);
       actors.push_back(std::move(s));

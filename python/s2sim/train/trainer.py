@@ -157,6 +157,7 @@ def train(config: dict[str, Any], restart: bool = False, log: Optional[TextIO] =
         torch.use_deterministic_algorithms(True, warn_only=True)
     torch.manual_seed(config["seed"])
     dataset = _dataset(config["data"]["train"], "train")
+    origin = samples_origin(config["data"]["train"])
     val = _dataset(config["data"]["val"], "val") if config["data"].get("val") else None
     batch_size = config["batch_size"]
     per_epoch = len(dataset) // batch_size
@@ -229,7 +230,7 @@ def train(config: dict[str, Any], restart: bool = False, log: Optional[TextIO] =
         ckpt_config = checkpoint_config(model, config["model"], num_poses, interval)
         ckpt_config["trained"] = True
         ckpt_config["training"] = {"steps": step, "seed": config["seed"], "data": config["data"]["train"], "samples": len(dataset),
-                                   **samples_origin(config["data"]["train"])}
+                                   **origin}
         checkpoint = save_checkpoint(folder, model.state_dict(), ckpt_config)
         torch.save({"optimizer": optimizer.state_dict(), "step": step, "torch_rng": torch.get_rng_state(),
                     "cuda_rng": torch.cuda.get_rng_state_all() if device.type == "cuda" else None,
