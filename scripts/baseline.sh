@@ -34,6 +34,8 @@ train_samples=$DATA/samples/navtrain_${features}_every$every
 val_samples=$DATA/samples/navval_$features
 run=$RESULTS/train/$model
 step() { echo "== $(date -u +%H:%M:%S) $*"; }
+# --resume for a run folder an earlier evaluation started.
+resume_of() { [ -f "$1/manifest.json" ] && echo --resume || true; }
 
 if [ "$stage" = all ] || [ "$stage" = data ]; then
   for split in navtrain navval navtest; do
@@ -65,9 +67,7 @@ if [ "$stage" = all ] || [ "$stage" = eval ]; then
   fi
   out=$RESULTS/navtest/$model$suffix
   step "evaluate $checkpoint on navtest (remote) into $out"
-  resume=()
-  [ -f "$out/manifest.json" ] && resume=(--resume)
-  "$S2SIM" eval --split "$DATA/navtest.sqlite" --policy remote "${shard[@]}" "${resume[@]}" \
+  "$S2SIM" eval --split "$DATA/navtest.sqlite" --policy remote "${shard[@]}" $(resume_of "$out") \
     --policy-config "checkpoint=$checkpoint" --jobs "$JOBS" --progress lines --out "$out" \
     --policy-server "$PY -m s2sim.serve $agent --once"
   step "rescore $out with navsim-v2"
@@ -76,10 +76,8 @@ if [ "$stage" = all ] || [ "$stage" = eval ]; then
     module=$run/torchscript.pt
     step "TorchScript $module"
     "$PY" -m s2sim.export_torchscript --checkpoint "$checkpoint" --out "$module"
-    resume=()
-    [ -f "$out-torchscript/manifest.json" ] && resume=(--resume)
     OPENBLAS_NUM_THREADS=1 "$S2SIM" eval --split "$DATA/navtest.sqlite" "${shard[@]}" \
-      "${resume[@]}" --policy build/plugins/torchscript_policy.so \
+      $(resume_of "$out-torchscript") --policy build/plugins/torchscript_policy.so \
       --policy-config "module=$module" --jobs "$JOBS" --progress lines --out "$out-torchscript"
   fi
 fi
