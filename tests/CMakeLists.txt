@@ -75,3 +75,10 @@ endif()
 if(S2SIM_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The reference caches' source digest (cmake/source_digest.cmake).
+add_test(NAME SourceDigest
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/source_digest.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/source_digest_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_digest_test.cmake)
+set_tests_properties(SourceDigest PROPERTIES LABELS unit)

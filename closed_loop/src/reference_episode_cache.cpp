@@ -7,6 +7,7 @@
 #include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/content_hash.h>
 #include <s2sim/sim/sealed_payload.h>
+#include <s2sim/sim/source_digest.h>
 #include <s2sim/sim/version.h>
 
 namespace s2sim::closed_loop {
@@ -52,7 +53,7 @@ std::string settings_text(const ReferenceEpisodeKey& key) {
 
 std::string reference_episode_key_text(const ReferenceEpisodeKey& key) {
   return "s2sim-closed-loop-reference/" + std::to_string(kFormatVersion) + " s2sim " +
-         std::string(kVersion) + " " + kGitRevision + " " + settings_text(key);
+         std::string(kVersion) + " " + kClosedLoopSourceDigest + " " + settings_text(key);
 }
 
 std::string serialize_reference_episodes(

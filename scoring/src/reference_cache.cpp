@@ -14,6 +14,7 @@
 #include <s2sim/sim/binary_fields.h>
 #include <s2sim/sim/input_error.h>
 #include <s2sim/sim/sealed_payload.h>
+#include <s2sim/sim/source_digest.h>
 #include <s2sim/sim/version.h>
 
 namespace s2sim::scoring {
@@ -48,8 +49,8 @@ ReferenceKey reference_key(std::string split_hash,
 
 std::string reference_key_text(const ReferenceKey& key) {
   std::string text = "s2sim-reference/" + std::to_string(kFormatVersion) + " s2sim " + kVersion +
-                     " " + kGitRevision + " scorer " + version_name(key.version) + " split " +
-                     key.split_hash;
+                     " " + kScoringSourceDigest + " scorer " + version_name(key.version) +
+                     " split " + key.split_hash;
   for (const auto& [name, hash] : key.map_hashes) text += " map " + name + " " + hash;
   return text;
 }

@@ -26,8 +26,9 @@ struct ReferenceEpisodeKey {
   std::string sumo_version;
 };
 
-// The key's fields plus the s2sim version and git revision and the file's format version: a file
-// of another build is never used.
+// The key's fields plus the s2sim version, the digest of the sources the episodes come from
+// (sim/source_digest.h) and the file's format version: a file made from other sources is never
+// used.
 std::string reference_episode_key_text(const ReferenceEpisodeKey& key);
 
 // The metrics of PDM-Closed's reference episode of every scene of a split (closed-loop PDMS's EP
