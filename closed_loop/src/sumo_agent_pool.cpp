@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
@@ -88,8 +90,25 @@ std::string agents_reply(const BackgroundAgents& agents, bool with_unrestored) {
   return b.take();
 }
 
+// SUMO ends the process with exit() on some errors. The worker says so itself: the handlers
+// it inherited from the parent would otherwise speak for it (the evaluation's unexpected-exit
+// guard blames a policy).
+void report_worker_exit(int status, void*) {
+  char line[192];
+  const int n = std::snprintf(line, sizeof line,
+                              "s2sim: SUMO called exit(%d) in the sumo agents worker process (pid "
+                              "%d); the episode it was running is lost\n",
+                              status, static_cast<int>(::getpid()));
+  if (n > 0) {
+    [[maybe_unused]] const ssize_t written =
+        ::write(STDERR_FILENO, line, static_cast<std::size_t>(n));
+  }
+  ::_exit(1);
+}
+
 // The worker's loop: one episode's SumoAgents at a time, until the parent closes the socket.
 [[noreturn]] void serve(int fd, const SumoWorldLookup& lookup) {
+  ::on_exit(report_worker_exit, nullptr);  // runs before the inherited handlers
   policy::remote::FrameSocket socket(fd);
   std::unique_ptr<scenarios::Scene> scene;
   std::unique_ptr<scenarios::EpisodeLog> log;
@@ -229,9 +248,10 @@ struct SumoAgentPool::Worker {
       dead = true;
       // SUMO's own assertions abort the process (Debian builds SUMO with them), so a scene can
       // end its worker: that scene's episode is lost, the next one gets a new worker.
-      throw InputError("the sumo agents worker process (pid " + std::to_string(pid) +
-                       ") ended during the episode: SUMO aborted or crashed (its message is on "
-                       "stderr); a new worker takes the next episode");
+      throw InputError(
+          "the sumo agents worker process (pid " + std::to_string(pid) +
+          ") ended during the episode: SUMO aborted, exited or crashed (its message is "
+          "on stderr); a new worker takes the next episode");
     }
     if (reply == Message::kInputError) throw InputError(body);
     if (reply == Message::kError) throw std::runtime_error("sumo agents worker: " + body);

@@ -376,7 +376,8 @@ TEST(SumoAgentPool, AWorkerThatDiesCostsOnlyItsEpisode) {
       pool.agents_for(doomed.scene, &doomed.log);
       FAIL() << "no error";
     } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find("ended during the episode: SUMO aborted or crashed"),
+      EXPECT_NE(std::string(error.what())
+                    .find("ended during the episode: SUMO aborted, exited or crashed"),
                 std::string::npos)
           << error.what();
     }
@@ -385,6 +386,38 @@ TEST(SumoAgentPool, AWorkerThatDiesCostsOnlyItsEpisode) {
         run_stopped_ego(good.scene, good.log, test::straight_map(), *agents, 10.0);
     EXPECT_FALSE(hit_by(r.scores, "follower"));
   }
+}
+
+// SUMO's fatal errors can end the process with exit(): the worker says so on stderr itself
+// (before any exit handler it inherited could speak for it) and costs only its episode.
+TEST(SumoAgentPool, AWorkerThatSumoExitsSaysSoAndCostsOnlyItsEpisode) {
+  test::TestEpisode doomed = rear_end_episode();
+  doomed.scene.token = "00000000000000ee";
+  const test::TestEpisode good = rear_end_episode();
+  const SumoAgentsConfig config = straight_config();
+  testing::internal::CaptureStderr();  // before the pool forks: its workers inherit stderr
+  std::string error_text;
+  {
+    SumoAgentPool pool(1, [&](const scenarios::Scene& scene) {
+      if (scene.token == "00000000000000ee") std::exit(7);
+      return SumoEpisodeWorld{&test::straight_map(), &config};
+    });
+    try {
+      pool.agents_for(doomed.scene, &doomed.log);
+    } catch (const InputError& error) {
+      error_text = error.what();
+    }
+    auto agents = pool.agents_for(good.scene, &good.log);
+    const StoppedEgoRun r =
+        run_stopped_ego(good.scene, good.log, test::straight_map(), *agents, 10.0);
+    EXPECT_FALSE(hit_by(r.scores, "follower"));
+  }
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(error_text.find("ended during the episode"), std::string::npos) << error_text;
+  EXPECT_NE(err.find("s2sim: SUMO called exit(7) in the sumo agents worker process (pid "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("the episode it was running is lost"), std::string::npos) << err;
 }
 
 }  // namespace
