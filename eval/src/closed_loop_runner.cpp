@@ -140,6 +140,29 @@ ordered_json episode_json(const Episode& e) {
   return j;
 }
 
+// An episode as one line per key and one line per array element (a time step, a plan, an
+// infraction): 40 % smaller than an indented dump, and still read step by step (about 160 kB
+// for a 15 s episode with 20 objects).
+std::string episode_file_text(const ordered_json& episode) {
+  std::string text = "{";
+  const char* separator = "\n ";
+  for (const auto& [key, value] : episode.items()) {
+    text.append(separator).append(ordered_json(key).dump()).append(": ");
+    separator = ",\n ";
+    if (!value.is_array() || value.empty()) {
+      text.append(value.dump());
+      continue;
+    }
+    const char* row_separator = "[\n  ";
+    for (const ordered_json& row : value) {
+      text.append(row_separator).append(row.dump());
+      row_separator = ",\n  ";
+    }
+    text.append("\n ]");
+  }
+  return text.append("\n}\n");
+}
+
 ordered_json number_or_null(double v) {
   return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
@@ -269,7 +292,7 @@ class ClosedLoopRunner final : public SceneRunner {
       row.valid = true;
       sim::write_file_atomically(
           (fs::path(o_.run.run_dir) / "episodes" / (s.token + ".json")).string(),
-          episode_json(episode).dump(1) + "\n");
+          episode_file_text(episode_json(episode)));
     } catch (const policy::PolicyUnavailable& e) {
       row.reason = std::string("policy: ") + e.what();
       row.lost = true;

@@ -3,6 +3,7 @@
 // least 0.8 and constant velocity at most 0.8 in navsim-v1), the job count must not change a
 // byte, and a run killed with SIGKILL resumes to the files of an uninterrupted run.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -253,12 +254,26 @@ TEST_F(EvalCli, ClosedLoopRunsOneEpisodePerScene) {
   EXPECT_EQ(manifest["closed_loop"]["episodes"]["source"], "scene_logs");
   // 5 s at 0.1 s from t0, a plan every 0.5 s.
   const std::string token = rows[1][1];
-  const json episode = json::parse(read(*dir_ / "cl1" / "episodes" / (token + ".json")));
+  const std::string episode_text = read(*dir_ / "cl1" / "episodes" / (token + ".json"));
+  const json episode = json::parse(episode_text);
   EXPECT_EQ(episode["format"], "s2sim-episode/1");
   EXPECT_EQ(episode["ego"].size(), 51u);
   EXPECT_EQ(episode["agents"].size(), 51u);
   EXPECT_EQ(episode["plans"].size(), 10u);
   EXPECT_EQ(episode["plans"][1]["step"], 5);
+  // One line per key and per element of a non-empty array, plus the braces' and brackets'.
+  std::size_t lines = 2 + episode.size();
+  for (const auto& [key, value] : episode.items()) {
+    if (value.is_array() && !value.empty()) lines += value.size() + 1;
+  }
+  EXPECT_EQ(static_cast<std::size_t>(std::count(episode_text.begin(), episode_text.end(), '\n')),
+            lines);
+  const std::size_t ego_at = episode_text.find("\"ego\": [\n  [");
+  ASSERT_NE(ego_at, std::string::npos);
+  const std::size_t row_start = episode_text.find('\n', ego_at) + 3;
+  const std::string first_row =
+      episode_text.substr(row_start, episode_text.find('\n', row_start) - row_start);
+  EXPECT_EQ(json::parse(first_row.substr(0, first_row.size() - 1)), episode["ego"][0]);
 }
 
 TEST_F(EvalCli, ClosedLoopOneAndTwoJobsWriteTheSameBytes) {
