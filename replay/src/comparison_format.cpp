@@ -119,7 +119,10 @@ std::string markdown(const Comparison& c) {
     markdown_groups(out, c, p, p.by_command, "command");
   }
   if (!c.groups_note.empty()) out << "\nNo breakdown by map and command: " << c.groups_note << "\n";
-  for (const PairedComparison& p : c.pairs) markdown_losses(out, c, p);
+  // --worst 0 asks for no list, which is not the same as "no scene lower".
+  if (c.options.worst > 0) {
+    for (const PairedComparison& p : c.pairs) markdown_losses(out, c, p);
+  }
   return out.str();
 }
 

@@ -135,6 +135,24 @@ TEST_F(Compare, MarkdownIsTheSameBytesEveryTimeAndHoldsTheTable) {
       << latex;
 }
 
+// B loses on t1 only: it is listed; with --worst 0 there is no list at all, not a "none".
+TEST_F(Compare, ListsTheLargestLossesUnlessAskedForNone) {
+  CompareOptions options;
+  options.bootstrap.resamples = 100;
+  options.labels = {"CV", "PDM"};
+  const std::string listed = replay::format_comparison(replay::compare_runs(runs_, {}, options),
+                                                       replay::TableFormat::kMarkdown);
+  EXPECT_NE(listed.find("**Largest PDMS losses**, PDM − CV:"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("| `0000000000000001` | - | - | 100.0 | 75.0 | -25.00 |"),
+            std::string::npos)
+      << listed;
+  options.worst = 0;
+  const std::string none = replay::format_comparison(replay::compare_runs(runs_, {}, options),
+                                                     replay::TableFormat::kMarkdown);
+  EXPECT_EQ(none.find("Largest"), std::string::npos) << none;
+  EXPECT_EQ(none.find("scores no scene lower"), std::string::npos) << none;
+}
+
 std::string compare_error(const std::vector<eval::RunFolder>& runs,
                           const CompareOptions& options = {}) {
   try {
