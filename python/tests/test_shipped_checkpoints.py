@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from conftest import make_input
+from s2sim.agent import AgentInput
 from s2sim.checkpoint import load_checkpoint
 from s2sim.models.ego_status_mlp import EgoStatusMLPAgent
 from s2sim.models.transfuser.agent import TransfuserAgent
@@ -18,13 +19,18 @@ NAVTRAIN_HASH = "57d385f0b2ef7c4a608a5410aeb88fe45e2008b6734618511718637887130c5
 TRANSFUSER_MINI_SHA256 = "afbba361959011d1"
 
 
-def plan(agent: EgoStatusMLPAgent, speed_mps: float, command: int) -> np.ndarray:
-    agent_input = make_input(vx=speed_mps, vy=0.0)
+def steady_input(speed_mps: float, command: int, with_sensors: bool = False) -> AgentInput:
+    """An input at a steady speed with one driving command for every history frame."""
+    agent_input = make_input(vx=speed_mps, vy=0.0, with_sensors=with_sensors)
     for status in agent_input.ego_statuses:
         status.driving_command[:] = 0.0
         status.driving_command[command] = 1.0
         status.ego_acceleration[:] = 0.0
-    return agent.compute_trajectory(agent_input).poses
+    return agent_input
+
+
+def plan(agent: EgoStatusMLPAgent, speed_mps: float, command: int) -> np.ndarray:
+    return agent.compute_trajectory(steady_input(speed_mps, command)).poses
 
 
 def test_ego_mlp_navtrain_is_the_recorded_training_run() -> None:
@@ -66,13 +72,9 @@ def test_transfuser_mini_navtrain_follows_its_speed_on_a_blank_scene() -> None:
     agent = TransfuserAgent(checkpoint=str(SHIPPED / "transfuser_mini_navtrain"))
 
     def blank_plan(speed_mps: float) -> np.ndarray:
-        agent_input = make_input(vx=speed_mps, vy=0.0, with_sensors=True)
+        agent_input = steady_input(speed_mps, command=1, with_sensors=True)
         agent_input.targets["transfuser_camera"][:] = 128
         agent_input.targets["lidar_histogram"][:] = 0.0
-        for status in agent_input.ego_statuses:
-            status.driving_command[:] = 0.0
-            status.driving_command[1] = 1.0
-            status.ego_acceleration[:] = 0.0
         return agent.compute_trajectory(agent_input).poses
 
     stopped, slow, fast = blank_plan(0.0), blank_plan(5.0), blank_plan(10.0)
