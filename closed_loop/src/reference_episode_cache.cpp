@@ -92,12 +92,14 @@ ReadReferenceEpisodes deserialize_reference_episodes(std::string_view bytes) {
   return read;
 }
 
-ReferenceEpisodeCache::ReferenceEpisodeCache(std::string dir, const ReferenceEpisodeKey& key)
+ReferenceEpisodeCache::ReferenceEpisodeCache(std::string dir, const ReferenceEpisodeKey& key,
+                                             std::size_t save_every)
     : dir_(std::move(dir)),
       file_(dir_ + "/" + key.split_hash + "-closed-loop-" +
             std::string(agents_mode_name(key.agents)) + "-" +
             sim::sha256_hex(settings_text(key)).substr(0, 16) + ".s2clref"),
-      key_text_(reference_episode_key_text(key)) {
+      key_text_(reference_episode_key_text(key)),
+      save_every_(save_every == 0 ? 1 : save_every) {
   if (!std::filesystem::exists(file_)) return;  // nothing stored yet
   ReadReferenceEpisodes read = deserialize_reference_episodes(sim::read_cache_file(file_));
   if (!read.ok) {
@@ -131,14 +133,21 @@ std::optional<scoring::ProposalMetrics> ReferenceEpisodeCache::find(std::string_
 void ReferenceEpisodeCache::insert(const std::string& token,
                                    const scoring::ProposalMetrics& metrics) {
   const std::lock_guard lock(mutex_);
-  if (metrics_.emplace(token, metrics).second) ++computed_;
+  if (!metrics_.emplace(token, metrics).second) return;
+  ++computed_;
+  if (computed_ - computed_when_saved_ >= save_every_) save_locked();
 }
 
-void ReferenceEpisodeCache::save() const {
+void ReferenceEpisodeCache::save() {
   const std::lock_guard lock(mutex_);
-  if (computed_ == 0) return;
+  save_locked();
+}
+
+void ReferenceEpisodeCache::save_locked() {
+  if (computed_ == computed_when_saved_) return;
   sim::write_cache_file(file_, serialize_reference_episodes(key_text_, metrics_),
                         "reference cache");
+  computed_when_saved_ = computed_;
 }
 
 }  // namespace s2sim::closed_loop

@@ -19,7 +19,7 @@ torch = pytest.importorskip("torch")
 from s2sim.models.ego_status_mlp import EgoStatusMLPAgent  # noqa: E402
 from s2sim.train.__main__ import main  # noqa: E402
 from s2sim.train.config import TrainConfigError, load_config, resolve  # noqa: E402
-from s2sim.train.png import encode_png  # noqa: E402
+from s2sim.train.png import CHAR_H, CHAR_W, decade_label, draw_text, encode_png, plot_losses  # noqa: E402
 from s2sim.train.samples import (  # noqa: E402
     FEATURE_SETS,
     SampleDataset,
@@ -200,6 +200,29 @@ def test_png_pixels_decode_back() -> None:
     assert png[37:41] == b"IDAT"
     raw = np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(2, 1 + 9)
     assert raw[:, 0].tolist() == [0, 0] and raw[1, 7:10].tolist() == [10, 20, 30]
+
+
+def test_axis_labels_name_the_decades_and_draw_their_glyphs(tmp_path: Path) -> None:
+    assert [decade_label(e) for e in (-5, -3, -1, 0, 2, 4, 5)] == ["1e-5", "0.001", "0.1", "1", "100", "10000", "1e5"]
+    canvas = np.zeros((CHAR_H, 2 * CHAR_W, 3), dtype=np.uint8)
+    draw_text(canvas, 0, 0, "1.", (255, 255, 255))
+    lit = canvas[::2, ::2, 0] > 0  # one font pixel per 2 x 2 block
+    assert lit[:, :5].sum() == 10 and lit[6, 1:4].all() and lit[0, 2] and not lit[0, 1]  # "1": stem, base
+    assert lit[5:, 7:9].all() and lit[:5, 6:].sum() == 0  # ".": a 2 x 2 dot at the bottom
+    with pytest.raises(ValueError, match="no glyph for 'X'"):
+        draw_text(canvas, 0, 0, "X", (0, 0, 0))
+    # The plot labels its decades: black pixels left of the axis, at the 1 and 10 lines only.
+    plot_losses(tmp_path / "loss.png", [(0, 5.0), (100, 2.0)], [(50, 3.0)])
+    png = (tmp_path / "loss.png").read_bytes()
+    length = struct.unpack(">I", png[33:37])[0]
+    image = np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(400, 1 + 800 * 3)[:, 1:]
+    image = image.reshape(400, 800, 3)
+    margin_rows = np.nonzero((image[:, : 6 * CHAR_W, :].sum(axis=2) == 0).any(axis=1))[0]
+    top, bottom = 15 + CHAR_H, 400 - 20 - 2 * CHAR_H  # the plot area, as plot_losses lays it out
+    centres = [bottom, top]  # 10**0 at the bottom, 10**1 at the top
+    for y in centres:
+        assert any(abs(int(r) - y) <= CHAR_H // 2 for r in margin_rows), (y, margin_rows)
+    assert not any(top + CHAR_H < r < bottom - CHAR_H for r in margin_rows)
 
 
 def test_checkpoints_record_the_split_their_samples_were_exported_from(tmp_path: Path) -> None:

@@ -1,5 +1,6 @@
 // The closed-loop reference cache: metrics come back as the computed doubles, the file's name
-// says which settings it is for, and a file that is not intact or of another build is not used.
+// says which settings it is for, a file that is not intact or of another build is not used, and
+// a killed run keeps what it drove.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,46 @@ TEST(ReferenceEpisodeCache, StoresTheDoublesAndReadsThemBack) {
   const auto written = fs::last_write_time(again.file());
   again.save();
   EXPECT_EQ(fs::last_write_time(again.file()), written);
+}
+
+// A run killed before its end (no save()) keeps the reference episodes of every full batch of
+// `save_every`, and the next run adds to them.
+TEST(ReferenceEpisodeCache, AKilledRunKeepsAllButItsLastBatch) {
+  const TempDir dir;
+  {
+    ReferenceEpisodeCache cache(dir.path.string(), key(), 4);
+    for (int i = 0; i < 10; ++i) cache.insert("t" + std::to_string(i), metrics(i + 0.25));
+    cache.insert("t3", metrics(99.0));  // not new: does not count
+  }                                     // no save(): the process "dies" here
+  {
+    ReferenceEpisodeCache cache(dir.path.string(), key(), 4);
+    EXPECT_TRUE(cache.warning().empty()) << cache.warning();
+    ASSERT_EQ(cache.stored(), 8u);  // t0..t7; t8 and t9 were after the last batch
+    EXPECT_EQ(cache.find("t7")->progress_raw_m, 7.25);
+    EXPECT_EQ(cache.find("t3")->progress_raw_m, 3.25);
+    EXPECT_FALSE(cache.find("t8"));
+    cache.insert("t8", metrics(8.25));
+    cache.insert("t9", metrics(9.25));
+    cache.save();
+  }
+  ReferenceEpisodeCache cache(dir.path.string(), key());
+  EXPECT_EQ(cache.stored(), 10u);
+  EXPECT_EQ(cache.find("t9")->progress_raw_m, 9.25);
+}
+
+// Saved in batches or once at the end, the file has the same bytes.
+TEST(ReferenceEpisodeCache, BatchSavesEndInTheSameFile) {
+  std::string bytes[2];
+  for (int batched = 0; batched < 2; ++batched) {
+    const TempDir dir;
+    ReferenceEpisodeCache cache(dir.path.string(), key(), batched ? 3 : 1000);
+    for (int i = 9; i >= 0; --i) cache.insert("t" + std::to_string(i), metrics(i));
+    cache.save();
+    std::ifstream in(cache.file(), std::ios::binary);
+    bytes[batched].assign(std::istreambuf_iterator<char>(in), {});
+  }
+  EXPECT_FALSE(bytes[0].empty());
+  EXPECT_EQ(bytes[0], bytes[1]);
 }
 
 TEST(ReferenceEpisodeCache, OtherSettingsAreAnotherFile) {

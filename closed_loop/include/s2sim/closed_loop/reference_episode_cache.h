@@ -40,9 +40,17 @@ std::string reference_episode_key_text(const ReferenceEpisodeKey& key);
 // naming it, and replaced by save(). The stored metrics are the computed doubles, bit for bit,
 // so scores are the same with and without the cache. Thread-safe; the file is the same for any
 // number of threads.
+//
+// A cold run drives a reference episode per scene for up to an hour (`sumo` agents), so insert()
+// also saves the file every `save_every` new entries: a run that is killed keeps all but the
+// last few of the reference episodes it drove, and its resume (or the next run) drives only
+// those again.
 class ReferenceEpisodeCache {
  public:
-  ReferenceEpisodeCache(std::string dir, const ReferenceEpisodeKey& key);
+  static constexpr std::size_t kDefaultSaveEvery = 256;
+
+  ReferenceEpisodeCache(std::string dir, const ReferenceEpisodeKey& key,
+                        std::size_t save_every = kDefaultSaveEvery);
 
   const std::string& file() const { return file_; }
   const std::string& warning() const { return warning_; }
@@ -50,11 +58,12 @@ class ReferenceEpisodeCache {
   std::size_t computed() const;  // entries added since
 
   std::optional<scoring::ProposalMetrics> find(std::string_view token) const;
+  // Saves the file (as save()) when this insert makes `save_every` entries since the last save.
   void insert(const std::string& token, const scoring::ProposalMetrics& metrics);
 
-  // Writes the file atomically when something was added since it was read. Throws InputError
-  // naming the file when it cannot be written.
-  void save() const;
+  // Writes the file atomically when something was added since it was last read or written.
+  // Throws InputError naming the file when it cannot be written.
+  void save();
 
  private:
   std::string dir_;
@@ -63,8 +72,12 @@ class ReferenceEpisodeCache {
   std::string warning_;
   mutable std::mutex mutex_;
   std::map<std::string, scoring::ProposalMetrics, std::less<>> metrics_;  // by token
+  std::size_t save_every_;
   std::size_t stored_ = 0;
   std::size_t computed_ = 0;
+  std::size_t computed_when_saved_ = 0;
+
+  void save_locked();  // with mutex_ held
 };
 
 // The file format, exposed for tests.
