@@ -7,7 +7,9 @@
 # STAGE: all (default), data, train or eval. Every stage resumes: after an interruption, run
 # the same command again. Never run in CI (training takes minutes to hours on 2 cores).
 # Environment: DATA (scene stores and samples, default data), RESULTS (default results),
-# JOBS (default 2), S2SIM (default build/bin/s2sim), EVAL_SHARD (e.g. 0/4: a part of navtest).
+# JOBS (default 2), S2SIM (default build/bin/s2sim), EVAL_SHARD (e.g. 0/4: a part of navtest),
+# STEPS (the config's steps unless set) and EVERY (train on every EVERY-th navtrain scene instead
+# of the model's default below), for a smaller training budget.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:?usage: scripts/baseline.sh MODEL [all|data|train|eval]}
@@ -30,6 +32,7 @@ case $model in
   s2vla_tiny*) features=s2vla_tiny every=6 agent=s2sim.models.s2vla.agent:S2VLAAgent ;;
   *) echo "scripts/baseline.sh: no recipe for '$model'" >&2; exit 2 ;;
 esac
+every=${EVERY:-$every}
 train_samples=$DATA/samples/navtrain_${features}_every$every
 val_samples=$DATA/samples/navval_$features
 run=$RESULTS/train/$model
@@ -54,7 +57,8 @@ fi
 
 if [ "$stage" = all ] || [ "$stage" = train ]; then
   step "train $run"
-  "$PY" -m s2sim.train "$config" --data "$train_samples" --val "$val_samples" --out "$run"
+  "$PY" -m s2sim.train "$config" --data "$train_samples" --val "$val_samples" --out "$run" \
+    ${STEPS:+--steps "$STEPS"}
 fi
 
 if [ "$stage" = all ] || [ "$stage" = eval ]; then
