@@ -41,10 +41,10 @@ std::string reference_episode_key_text(const ReferenceEpisodeKey& key);
 // so scores are the same with and without the cache. Thread-safe; the file is the same for any
 // number of threads.
 //
-// A cold run drives a reference episode per scene for up to an hour (`sumo` agents), so insert()
-// also saves the file every `save_every` new entries: a run that is killed keeps all but the
-// last few of the reference episodes it drove, and its resume (or the next run) drives only
-// those again.
+// A cold run drives a reference episode per scene for up to half an hour (`sumo` agents), so
+// insert() also saves the file every `save_every` new entries: a run that is killed keeps all
+// but the last `save_every` of the reference episodes it drove. Its `--resume` drives the
+// references of the scenes it still runs; the next run that needs the lost ones drives them.
 class ReferenceEpisodeCache {
  public:
   static constexpr std::size_t kDefaultSaveEvery = 256;
