@@ -192,13 +192,17 @@ def test_s2vla_feature_set_has_cam_f0_tiles_and_the_targets(tmp_path: Path) -> N
     writer.add({**sample, "cam_f0_tiles": np.zeros((9, 3, 448, 448), dtype=np.uint8)})
 
 
+def png_rows(png: bytes, height: int, width: int) -> np.ndarray:
+    """The (height, 1 + 3 * width) filter-byte + RGB rows of encode_png's single IDAT chunk."""
+    length = struct.unpack(">I", png[33:37])[0]
+    assert png[37:41] == b"IDAT"
+    return np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(height, 1 + 3 * width)
+
+
 def test_png_pixels_decode_back() -> None:
     image = np.zeros((2, 3, 3), dtype=np.uint8)
     image[1, 2] = (10, 20, 30)
-    png = encode_png(image)
-    length = struct.unpack(">I", png[33:37])[0]
-    assert png[37:41] == b"IDAT"
-    raw = np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(2, 1 + 9)
+    raw = png_rows(encode_png(image), 2, 3)
     assert raw[:, 0].tolist() == [0, 0] and raw[1, 7:10].tolist() == [10, 20, 30]
 
 
@@ -213,14 +217,10 @@ def test_axis_labels_name_the_decades_and_draw_their_glyphs(tmp_path: Path) -> N
         draw_text(canvas, 0, 0, "X", (0, 0, 0))
     # The plot labels its decades: black pixels left of the axis, at the 1 and 10 lines only.
     plot_losses(tmp_path / "loss.png", [(0, 5.0), (100, 2.0)], [(50, 3.0)])
-    png = (tmp_path / "loss.png").read_bytes()
-    length = struct.unpack(">I", png[33:37])[0]
-    image = np.frombuffer(zlib.decompress(png[41 : 41 + length]), dtype=np.uint8).reshape(400, 1 + 800 * 3)[:, 1:]
-    image = image.reshape(400, 800, 3)
+    image = png_rows((tmp_path / "loss.png").read_bytes(), 400, 800)[:, 1:].reshape(400, 800, 3)
     margin_rows = np.nonzero((image[:, : 6 * CHAR_W, :].sum(axis=2) == 0).any(axis=1))[0]
     top, bottom = 15 + CHAR_H, 400 - 20 - 2 * CHAR_H  # the plot area, as plot_losses lays it out
-    centres = [bottom, top]  # 10**0 at the bottom, 10**1 at the top
-    for y in centres:
+    for y in (bottom, top):  # 10**0 at the bottom, 10**1 at the top
         assert any(abs(int(r) - y) <= CHAR_H // 2 for r in margin_rows), (y, margin_rows)
     assert not any(top + CHAR_H < r < bottom - CHAR_H for r in margin_rows)
 
